@@ -415,17 +415,14 @@ void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) con
 // function on all lanes of the block at once (vectorised across elements), then stress, forces,
 // hourglass and results per element. An element's numbers do not depend on the block it is in
 // (lane-independent kernel), so the static split over threads changes nothing.
-void SolidBatch::compute_hex1(const double* x, const double* v, double dt) {
+void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt, int blk) {
   constexpr int NL = kOgdenLanes;
   const int ne = size();
-  const int nblk = (ne + NL - 1) / NL;
   const bool hg_on = hg_.qm != 0.0;
   const bool hg_stiff = hg_.ihq >= 4;
   const int np = std::max(mat_.nprony, 0);
-  const PronyFactors prony_f = prony_factors(mat_, dt);  // same step for every point
-
-#pragma omp parallel for schedule(static) if (ne >= kParallelElements)
-  for (int blk = 0; blk < nblk; ++blk) {
+  const PronyFactors& prony_f = prony_f_;
+  {
     const int e0 = blk * NL;
     const int n = std::min(NL, ne - e0);
     struct Kin {
@@ -540,13 +537,13 @@ void SolidBatch::compute_hex1(const double* x, const double* v, double dt) {
 }
 
 // Selective reduced forms: per element, the Ogden point function on its 8 (6) points at once.
-void SolidBatch::compute_selective(const double* x, const double* v, double dt) {
+void SolidBatch::compute_selective_block(const double* x, const double* v, double dt, int blk) {
+  (void)dt;
   const int ne = size();
   const int np = std::max(mat_.nprony, 0);
-  const PronyFactors prony_f = prony_factors(mat_, dt);  // same step for every point
-
-#pragma omp parallel for schedule(static) if (ne >= kParallelElements)
-  for (int e = 0; e < ne; ++e) {
+  const PronyFactors& prony_f = prony_f_;
+  const int e_end = std::min(ne, (blk + 1) * kOgdenLanes);
+  for (int e = blk * kOgdenLanes; e < e_end; ++e) {
     const int32_t* conn = nodes(e);
     const double* Bm = &Bc_[static_cast<size_t>(e) * npe_ * 3];
     double* fe = &force_[static_cast<size_t>(e) * npe_ * 3];
@@ -655,13 +652,27 @@ double SolidBatch::bytes_per_element() const {
   return total / ne;
 }
 
-SolidPassResult SolidBatch::compute(const double* x, const double* v, double dt) {
-  const int ne = size();
-  if (form_ == SolidFormulation::Hex1Point)
-    compute_hex1(x, v, dt);
-  else
-    compute_selective(x, v, dt);
+int SolidBatch::work_units() const { return (size() + kOgdenLanes - 1) / kOgdenLanes; }
 
+void SolidBatch::begin_pass(double dt) { prony_f_ = prony_factors(mat_, dt); }
+
+void SolidBatch::compute_unit(const double* x, const double* v, double dt, int u) {
+  if (form_ == SolidFormulation::Hex1Point)
+    compute_hex1_block(x, v, dt, u);
+  else
+    compute_selective_block(x, v, dt, u);
+}
+
+SolidPassResult SolidBatch::compute(const double* x, const double* v, double dt) {
+  begin_pass(dt);
+  const int nu = work_units();
+#pragma omp parallel for schedule(static) if (size() >= kParallelElements)
+  for (int u = 0; u < nu; ++u) compute_unit(x, v, dt, u);
+  return end_pass();
+}
+
+SolidPassResult SolidBatch::end_pass() {
+  const int ne = size();
   // serial reductions: deterministic for any thread count
   SolidPassResult r;
   for (int e = 0; e < ne; ++e) {

@@ -23,6 +23,8 @@ namespace {
 // Node loops run on several threads only above this many entries (see kParallelElements in
 // src/elements/solid_batch.cpp for why).
 constexpr int kParallelDofs = 30000;
+// The element pass runs on several threads from this many solids (all batches together).
+constexpr int64_t kParallelSolids = 1024;
 
 // Which dofs of a node are driven by what. 0 free, 1 SPC, 2 prescribed motion.
 enum DofKind : uint8_t { kFree = 0, kSpc = 1, kPrescribed = 2, kRigid = 3 };
@@ -54,6 +56,10 @@ struct Simulation::Impl {
   std::vector<double> pm_base;  // per prescribed motion: position when it became active (NaN before)
 
   std::vector<SolidBatch> batches;
+  // The work units of all batches in one list (batch, unit), for a single parallel loop: the
+  // neck models have dozens of parts of a few hundred elements, each too small to share alone.
+  std::vector<std::pair<int32_t, int32_t>> units;
+  int64_t solid_count = 0;
   std::unique_ptr<DiscreteSet> discretes;  // null when the model has none
   std::unique_ptr<RigidSet> rigids;        // null when the model has none
   std::unique_ptr<JointSet> joints;        // null when the model has none
@@ -158,6 +164,8 @@ void Simulation::Impl::build() {
     }
     for (int e = 0; e < batches[b].size(); ++e)
       solid_loc[batches[b].model_element(e)] = {static_cast<int32_t>(b), e};
+    for (int u = 0; u < batches[b].work_units(); ++u) units.emplace_back(static_cast<int32_t>(b), u);
+    solid_count += batches[b].size();
   }
 
   if (!model.discretes.empty()) discretes = std::make_unique<DiscreteSet>(model, X);
@@ -326,8 +334,13 @@ double Simulation::Impl::force_pass(double dt_hist) {
   double dt_min = std::numeric_limits<double>::infinity();
   int32_t dt_solid = -1;
   int32_t dt_discrete = -1;
+  for (SolidBatch& B : batches) B.begin_pass(dt_hist);
+  const int nu = static_cast<int>(units.size());
+#pragma omp parallel for schedule(static) if (solid_count >= kParallelSolids)
+  for (int u = 0; u < nu; ++u)
+    batches[units[u].first].compute_unit(x.data(), v_half.data(), dt_hist, units[u].second);
   for (SolidBatch& B : batches) {
-    const SolidPassResult r = B.compute(x.data(), v_half.data(), dt_hist);
+    const SolidPassResult r = B.end_pass();
     if (r.failed >= 0) {
       const SolidElement& el = model.solids[B.model_element(r.failed)];
       throw SolverError(fmt::format(

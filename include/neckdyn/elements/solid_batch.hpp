@@ -74,6 +74,16 @@ class SolidBatch {
   // and the per-element results below. Threads: OpenMP over elements inside; deterministic.
   SolidPassResult compute(const double* x, const double* v, double dt);
 
+  // The same pass in pieces, for one parallel loop over the units of all batches (the solver's
+  // neck models have dozens of parts of a few hundred elements each): begin_pass(dt), then
+  // compute_unit(u) for every u < work_units() in any order and on any thread, then end_pass()
+  // (serial reductions). A unit is a block of kOgdenLanes elements; an element's numbers do not
+  // depend on which thread computes its unit.
+  int work_units() const;
+  void begin_pass(double dt);
+  void compute_unit(const double* x, const double* v, double dt, int u);
+  SolidPassResult end_pass();
+
   // Element nodal forces of the last compute(): [e][a][3], the force acting ON node a.
   const double* forces() const { return force_.data(); }
 
@@ -111,8 +121,10 @@ class SolidBatch {
   std::vector<uint8_t> fail_;      // [e] 0 ok, 1 J <= 0, 2 non-finite
   std::vector<Sym6> sigma_;        // [e] Cauchy stress (volume average)
 
-  void compute_hex1(const double* x, const double* v, double dt);
-  void compute_selective(const double* x, const double* v, double dt);
+  PronyFactors prony_f_{};         // Prony factors of the current pass (begin_pass)
+
+  void compute_hex1_block(const double* x, const double* v, double dt, int blk);
+  void compute_selective_block(const double* x, const double* v, double dt, int blk);
 
  public:
   // Bytes this batch holds per element (all per-element arrays; for docs/performance.md).
