@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -179,41 +180,11 @@ void add_pk1_forces(int npe, double w, const Mat3& P, const double* B, double* f
   }
 }
 
-// Hourglass mode amplitudes q_alpha = sum_a gamma_alpha,a y_a (y = x or v).
-void hourglass_amplitudes(const double* gamma, const double ye[][3], Vec3 q[4]) {
-  for (int al = 0; al < 4; ++al) {
-    q[al].setZero();
-    for (int a = 0; a < 8; ++a) q[al] += gamma[8 * al + a] * Vec3(ye[a]);
-  }
-}
-
-// f_a -= coef sum_alpha gamma_alpha,a q_alpha
-void add_hourglass_forces(const double* gamma, double coef, const Vec3 q[4], double* fe) {
-  for (int a = 0; a < 8; ++a) {
-    Vec3 f = Vec3::Zero();
-    for (int al = 0; al < 4; ++al) f += gamma[8 * al + a] * q[al];
-    fe[3 * a] -= coef * f(0);
-    fe[3 * a + 1] -= coef * f(1);
-    fe[3 * a + 2] -= coef * f(2);
-  }
-}
-
 // Hourglass base vectors h_alpha (products of the natural node coordinates).
 constexpr double kHourglassBase[4][8] = {{1, 1, -1, -1, -1, -1, 1, 1},
                                          {1, -1, -1, 1, -1, 1, 1, -1},
                                          {1, -1, 1, -1, 1, -1, 1, -1},
                                          {-1, 1, -1, 1, 1, -1, 1, -1}};
-
-// gamma_alpha,a = h_alpha,a - (h_alpha . X) . B0_a, rebuilt from the stored h_alpha . X (12
-// doubles instead of 32 per element).
-inline void hourglass_gamma(const double* hX, const double* Bc, double* gam) {
-  for (int al = 0; al < 4; ++al) {
-    const double* hx = hX + 3 * al;
-    for (int a = 0; a < 8; ++a)
-      gam[8 * al + a] = kHourglassBase[al][a] -
-                        (hx[0] * Bc[3 * a] + hx[1] * Bc[3 * a + 1] + hx[2] * Bc[3 * a + 2]);
-  }
-}
 
 // G0 = sum_a B0_a (x) B0_a of the mean gradients (time step), recomputed instead of stored.
 inline Sym6 mean_gradient_G0(int npe, const double* Bc) {
@@ -228,6 +199,72 @@ inline Sym6 mean_gradient_G0(int npe, const double* Bc) {
     G0[5] += b[2] * b[0];
   }
   return G0;
+}
+
+// ---- one-point hexa lanes -----------------------------------------------------------------
+// The blocked one-point kernel runs every stage on the lanes of a block (one element per lane),
+// kLaneW lanes per GCC vector: every lane goes through the same vector instructions, so an
+// element's numbers do not depend on its lane (no arithmetic across lanes anywhere; the
+// transposes below only move numbers).
+typedef double LaneV __attribute__((vector_size(32)));
+typedef long long LaneM __attribute__((vector_size(32)));
+constexpr int kLaneW = 4;
+static_assert(sizeof(LaneV) == kLaneW * sizeof(double), "4 doubles per lane vector");
+static_assert(kOgdenLanes % kLaneW == 0, "a block is a whole number of vectors");
+
+inline LaneV lv_load(const double* p) {
+  LaneV r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void lv_store(double* p, LaneV a) { std::memcpy(p, &a, sizeof a); }
+inline LaneV lv_make(double a, double b, double c, double d) { return LaneV{a, b, c, d}; }
+inline LaneV lv_set(double a) { return LaneV{a, a, a, a}; }
+inline LaneV lv_sqrt(LaneV a) {
+  LaneV r = a;
+  for (int i = 0; i < kLaneW; ++i) r[i] = std::sqrt(a[i]);
+  return r;
+}
+inline LaneV lv_sel(LaneM m, LaneV a, LaneV b) { return m ? a : b; }
+// a finite (not NaN or inf): a * 0 is 0
+inline LaneM lv_finite(LaneV a) { return a * 0.0 == lv_set(0.0); }
+
+// 4x4 transpose: row i of (r0..r3) becomes lane i of (c0..c3).
+inline void lv_transpose(LaneV r0, LaneV r1, LaneV r2, LaneV r3, LaneV& c0, LaneV& c1, LaneV& c2,
+                         LaneV& c3) {
+  const LaneV t0 = __builtin_shuffle(r0, r1, LaneM{0, 4, 2, 6});
+  const LaneV t1 = __builtin_shuffle(r0, r1, LaneM{1, 5, 3, 7});
+  const LaneV t2 = __builtin_shuffle(r2, r3, LaneM{0, 4, 2, 6});
+  const LaneV t3 = __builtin_shuffle(r2, r3, LaneM{1, 5, 3, 7});
+  c0 = __builtin_shuffle(t0, t2, LaneM{0, 1, 4, 5});
+  c1 = __builtin_shuffle(t1, t3, LaneM{0, 1, 4, 5});
+  c2 = __builtin_shuffle(t0, t2, LaneM{2, 3, 6, 7});
+  c3 = __builtin_shuffle(t1, t3, LaneM{2, 3, 6, 7});
+}
+// out[k] lane i = p[i][k] for k < m (m >= 4): rows of m contiguous doubles into lanes.
+inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, LaneV* out) {
+  for (int g = 0; g < m; g += 4) {
+    const int o = std::min(g, m - 4);
+    lv_transpose(lv_load(p[0] + o), lv_load(p[1] + o), lv_load(p[2] + o), lv_load(p[3] + o),
+                 out[o], out[o + 1], out[o + 2], out[o + 3]);
+  }
+}
+// p[i][k] = in[k] lane i for k < m (m >= 4).
+inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
+  for (int g = 0; g < m; g += 4) {
+    const int o = std::min(g, m - 4);
+    LaneV r0, r1, r2, r3;
+    lv_transpose(in[o], in[o + 1], in[o + 2], in[o + 3], r0, r1, r2, r3);
+    lv_store(p[0] + o, r0);
+    lv_store(p[1] + o, r1);
+    lv_store(p[2] + o, r2);
+    lv_store(p[3] + o, r3);
+  }
+}
+
+inline void prefetch_lines(const void* p, size_t bytes) {
+  const char* c = static_cast<const char*>(p);
+  for (size_t o = 0; o < bytes; o += 64) __builtin_prefetch(c + o, 0, 3);
 }
 
 }  // namespace
@@ -411,128 +448,390 @@ void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) con
 
 // ==== force pass ===========================================================================
 
-// One-point hexa, in blocks of kOgdenLanes elements: kinematics per element, the Ogden point
-// function on all lanes of the block at once (vectorised across elements), then stress, forces,
-// hourglass and results per element. An element's numbers do not depend on the block it is in
-// (lane-independent kernel), so the static split over threads changes nothing.
+// One-point hexa, in blocks of kOgdenLanes elements, structure of arrays: lane l of every
+// scratch array is element e0 + l. Every stage (gather, kinematics, the Ogden point function,
+// Prony, pressure and bulk viscosity, forces, hourglass, results) runs on all lanes of the
+// block with the same vector code; lanes past the end of the batch repeat the block's first
+// element and are not written back. An element's numbers do not depend on its lane or block
+// (lane-independent kernel), so the static split over threads changes nothing. Inverted or
+// non-finite elements run on with F = I in their lane and are not written back.
 void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt, int blk) {
   constexpr int NL = kOgdenLanes;
+  constexpr int W = kLaneW;
+  using V = LaneV;
+  using M = LaneM;
   const int ne = size();
   const bool hg_on = hg_.qm != 0.0;
   const bool hg_stiff = hg_.ihq >= 4;
   const int np = std::max(mat_.nprony, 0);
-  const PronyFactors& prony_f = prony_f_;
-  {
-    const int e0 = blk * NL;
-    const int n = std::min(NL, ne - e0);
-    struct Kin {
-      Mat3 F, Finv;
-      Sym6 C, E, Cinv;
-      double J, edot;
-      double xe[8][3], ve[8][3];
-      bool ok;
-    };
-    Kin kin[NL];
-    OgdenLanes lanes;
-    for (int l = 0; l < NL; ++l)
-      for (int c = 0; c < 6; ++c) lanes.C[c][l] = c < 3 ? 1.0 : 0.0;
+  const PronyFactors& pf = prony_f_;
+  const int e0 = blk * NL;
+  const int n = std::min(NL, ne - e0);
+  int el[NL];
+  for (int l = 0; l < NL; ++l) el[l] = e0 + (l < n ? l : 0);
 
-    // kinematics
-    for (int l = 0; l < n; ++l) {
-      const int e = e0 + l;
-      Kin& k = kin[l];
-      k.ok = false;
-      const int32_t* conn = nodes(e);
-      const double* Bm = &Bc_[static_cast<size_t>(e) * 24];
-      gather(x, conn, 8, k.xe);
-      gather(v, conn, 8, k.ve);
-      k.F = gradient(8, k.xe, Bm);
-      k.J = k.F.determinant();
-      if (!std::isfinite(k.J)) {
-        fail_[e] = 2;
-        continue;
-      }
-      if (!(k.J > 0)) {
-        fail_[e] = 1;
-        continue;
-      }
-      k.ok = true;
-      k.Finv = k.F.inverse();
-      k.edot = (gradient(8, k.ve, Bm) * k.Finv).trace();  // tr(D) = tr(Fdot F^-1)
-      k.C = right_cauchy_green(k.F);
-      k.E = green_lagrange(k.F);
-      k.Cinv = sym_inverse(k.C);
-      for (int c = 0; c < 6; ++c) lanes.C[c][l] = k.C[c];
+  // software prefetch of the next block's gradients, connectivity and h.X (moves no number)
+  if (e0 + NL < ne) {
+    const size_t ep = static_cast<size_t>(e0 + NL), m = std::min(NL, ne - e0 - NL);
+    prefetch_lines(&conn_[ep * 8], m * 8 * sizeof(int32_t));
+    prefetch_lines(&Bc_[ep * 24], m * 24 * sizeof(double));
+    if (hg_on) prefetch_lines(&hX_[ep * 12], m * 12 * sizeof(double));
+  }
+  // kinematics -> stress stage, [component][lane]
+  LaneV Bk[NL / kLaneW][24];         // mean gradients B_a,j, per vector of lanes
+  alignas(64) double qk[12][NL];     // hourglass amplitudes q_alpha,d
+  alignas(64) double hXk[12][NL];    // h_alpha . X
+  alignas(64) double Fk[9][NL];      // F (identity in failed lanes)
+  alignas(64) double Jk[NL], Jraw[NL], edk[NL], lbv[NL];
+  alignas(64) double Ek[6][NL], Cik[6][NL];
+  OgdenLanes lanes;
+  // results, [lane][component] (the element's own layout), written back lane by lane
+  alignas(64) double fo[NL][24];     // nodal forces [a][i]
+  alignas(64) double hno[NL][36];    // advanced Prony history [k][c]
+  alignas(64) double Eo[NL][6], Smo[NL][6], sigo[NL][6];
+  alignas(64) double worko[NL], ehgo[NL], dto[NL], fino[NL];
+  bool direct_half[NL / W];
+
+  const V zero = lv_set(0.0), one = lv_set(1.0);
+
+  // ---- gather and kinematics ----
+  for (int h = 0; h < NL; h += W) {
+    const int32_t* cn[W];
+    const double* rows[W];
+    for (int i = 0; i < W; ++i) {
+      cn[i] = nodes(el[h + i]);
+      rows[i] = &Bc_[static_cast<size_t>(el[h + i]) * 24];
     }
+    V* B = Bk[h / W];
+    lv_rows_to_lanes(rows, 24, B);
+    // gradients of the nodal positions relative to node 1 (sum_a B_a = 0): exact under a
+    // rigid translation, no cancellation of large coordinates
+    const size_t n0 = 3 * static_cast<size_t>(cn[0][0]), n1 = 3 * static_cast<size_t>(cn[1][0]),
+                 n2 = 3 * static_cast<size_t>(cn[2][0]), n3 = 3 * static_cast<size_t>(cn[3][0]);
+    V F[9], L[9], hy[4][3];
+    for (int al = 0; al < 4; ++al)
+      for (int d = 0; d < 3; ++d) hy[al][d] = zero;
+    {
+      const V y1[3] = {lv_make(x[n0], x[n1], x[n2], x[n3]),
+                       lv_make(x[n0 + 1], x[n1 + 1], x[n2 + 1], x[n3 + 1]),
+                       lv_make(x[n0 + 2], x[n1 + 2], x[n2 + 2], x[n3 + 2])};
+      for (int c = 0; c < 9; ++c) F[c] = zero;
+      for (int a = 1; a < 8; ++a) {
+        const size_t m0 = 3 * static_cast<size_t>(cn[0][a]), m1 = 3 * static_cast<size_t>(cn[1][a]),
+                     m2 = 3 * static_cast<size_t>(cn[2][a]), m3 = 3 * static_cast<size_t>(cn[3][a]);
+        V ya[3];
+        for (int d = 0; d < 3; ++d)
+          ya[d] = lv_make(x[m0 + d], x[m1 + d], x[m2 + d], x[m3 + d]) - y1[d];
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) F[3 * i + j] += ya[i] * B[3 * a + j];
+        if (hg_stiff)
+          for (int al = 0; al < 4; ++al)
+            for (int d = 0; d < 3; ++d) hy[al][d] += kHourglassBase[al][a] * ya[d];
+      }
+    }
+    {
+      const V y1[3] = {lv_make(v[n0], v[n1], v[n2], v[n3]),
+                       lv_make(v[n0 + 1], v[n1 + 1], v[n2 + 1], v[n3 + 1]),
+                       lv_make(v[n0 + 2], v[n1 + 2], v[n2 + 2], v[n3 + 2])};
+      for (int c = 0; c < 9; ++c) L[c] = zero;
+      for (int a = 1; a < 8; ++a) {
+        const size_t m0 = 3 * static_cast<size_t>(cn[0][a]), m1 = 3 * static_cast<size_t>(cn[1][a]),
+                     m2 = 3 * static_cast<size_t>(cn[2][a]), m3 = 3 * static_cast<size_t>(cn[3][a]);
+        V ya[3];
+        for (int d = 0; d < 3; ++d)
+          ya[d] = lv_make(v[m0 + d], v[m1 + d], v[m2 + d], v[m3 + d]) - y1[d];
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) L[3 * i + j] += ya[i] * B[3 * a + j];
+        if (!hg_stiff)
+          for (int al = 0; al < 4; ++al)
+            for (int d = 0; d < 3; ++d) hy[al][d] += kHourglassBase[al][a] * ya[d];
+      }
+    }
+    // hourglass amplitudes q_alpha = sum_a gamma_alpha,a y_a with gamma_alpha,a = h_alpha,a -
+    // (h_alpha . X) . B_a: q_alpha = h_alpha . y - (grad y) (h_alpha . X), grad y = F
+    // (stiffness, y = x) or Fdot (viscous, y = v)
+    if (hg_on) {
+      const double* rx[W] = {&hX_[static_cast<size_t>(el[h]) * 12],
+                             &hX_[static_cast<size_t>(el[h + 1]) * 12],
+                             &hX_[static_cast<size_t>(el[h + 2]) * 12],
+                             &hX_[static_cast<size_t>(el[h + 3]) * 12]};
+      V hx[12];
+      lv_rows_to_lanes(rx, 12, hx);
+      const V* G = hg_stiff ? F : L;
+      for (int al = 0; al < 4; ++al)
+        for (int d = 0; d < 3; ++d) {
+          lv_store(hXk[3 * al + d] + h, hx[3 * al + d]);
+          lv_store(qk[3 * al + d] + h,
+                   hy[al][d] - (G[3 * d] * hx[3 * al] + G[3 * d + 1] * hx[3 * al + 1] +
+                                G[3 * d + 2] * hx[3 * al + 2]));
+        }
+    }
+    // cofactors cof_ij of F; J = sum_j F_0j cof_0j; F^-1_ij = cof_ji / J
+    V cof[9];
+    cof[0] = F[4] * F[8] - F[5] * F[7];
+    cof[1] = F[5] * F[6] - F[3] * F[8];
+    cof[2] = F[3] * F[7] - F[4] * F[6];
+    cof[3] = F[2] * F[7] - F[1] * F[8];
+    cof[4] = F[0] * F[8] - F[2] * F[6];
+    cof[5] = F[1] * F[6] - F[0] * F[7];
+    cof[6] = F[1] * F[5] - F[2] * F[4];
+    cof[7] = F[2] * F[3] - F[0] * F[5];
+    cof[8] = F[0] * F[4] - F[1] * F[3];
+    V J = F[0] * cof[0] + F[1] * cof[1] + F[2] * cof[2];
+    lv_store(Jraw + h, J);
+    const M ok = lv_finite(J) & (J > zero);
+    for (int c = 0; c < 9; ++c) {
+      const V id = (c % 4 == 0) ? one : zero;
+      F[c] = lv_sel(ok, F[c], id);
+      cof[c] = lv_sel(ok, cof[c], id);
+    }
+    J = lv_sel(ok, J, one);
+    // edot = tr(Fdot F^-1) = sum_ij Fdot_ij cof_ij / J
+    V tr = L[0] * cof[0];
+    for (int c = 1; c < 9; ++c) tr += L[c] * cof[c];
+    lv_store(edk + h, tr / J);
+    lv_store(Jk + h, J);
+    for (int c = 0; c < 9; ++c) lv_store(Fk[c] + h, F[c]);
+    // C = F^T F (Voigt xx yy zz xy yz zx), E = (C - I)/2, C^-1
+    V C[6];
+    C[0] = F[0] * F[0] + F[3] * F[3] + F[6] * F[6];
+    C[1] = F[1] * F[1] + F[4] * F[4] + F[7] * F[7];
+    C[2] = F[2] * F[2] + F[5] * F[5] + F[8] * F[8];
+    C[3] = F[0] * F[1] + F[3] * F[4] + F[6] * F[7];
+    C[4] = F[1] * F[2] + F[4] * F[5] + F[7] * F[8];
+    C[5] = F[2] * F[0] + F[5] * F[3] + F[8] * F[6];
+    for (int c = 0; c < 6; ++c) {
+      lv_store(lanes.C[c] + h, C[c]);
+      lv_store(Ek[c] + h, c < 3 ? 0.5 * (C[c] - 1.0) : 0.5 * C[c]);
+    }
+    const V c00 = C[1] * C[2] - C[4] * C[4];
+    const V c11 = C[0] * C[2] - C[5] * C[5];
+    const V c22 = C[0] * C[1] - C[3] * C[3];
+    const V c01 = C[4] * C[5] - C[3] * C[2];
+    const V c12 = C[3] * C[5] - C[0] * C[4];
+    const V c20 = C[3] * C[4] - C[1] * C[5];
+    const V inv_det = one / (C[0] * c00 + C[3] * c01 + C[5] * c20);
+    lv_store(Cik[0] + h, c00 * inv_det);
+    lv_store(Cik[1] + h, c11 * inv_det);
+    lv_store(Cik[2] + h, c22 * inv_det);
+    lv_store(Cik[3] + h, c01 * inv_det);
+    lv_store(Cik[4] + h, c12 * inv_det);
+    lv_store(Cik[5] + h, c20 * inv_det);
+  }
 
-    // material: isochoric Ogden on all lanes
-    ogden_isochoric_lanes(mat_, lanes);
+  // bulk-viscosity length cbrt(J V0), only in compression (lane by lane: the same function of
+  // the lane's own numbers in every lane)
+  for (int l = 0; l < NL; ++l) lbv[l] = edk[l] < 0 ? std::cbrt(Jk[l] * V0_[el[l]]) : 0.0;
 
-    // stress, forces, hourglass, results
-    for (int l = 0; l < n; ++l) {
-      const Kin& k = kin[l];
-      if (!k.ok) continue;
-      const int e = e0 + l;
-      const double* Bm = &Bc_[static_cast<size_t>(e) * 24];
-      double* fe = &force_[static_cast<size_t>(e) * 24];
-      for (int c = 0; c < 24; ++c) fe[c] = 0.0;
-      const double V0 = V0_[e];
-      const double tangent = lanes.shear_tangent[l];
-      Sym6 Siso;
-      for (int c = 0; c < 6; ++c) Siso[c] = lanes.S[c][l];
+  // ---- material: isochoric Ogden on all lanes ----
+  ogden_isochoric_lanes(mat_, lanes);
 
-      Sym6& Eprev = E_prev_[e];
-      double dE[6];
-      for (int c = 0; c < 6; ++c) dE[c] = k.E[c] - Eprev[c];
-      Sym6 Svisc{};
-      if (np > 0) prony_advance(mat_, prony_f, dE, &prony_h_[static_cast<size_t>(e) * 6 * np],
-                                Svisc.data());
-      const double c_wave = wave_speed(mat_, tangent);
-      // bulk viscosity acts in compression only: the cube root only then
-      const double q =
-          k.edot < 0 ? bulk_viscosity_q(mat_.rho, std::cbrt(k.J * V0), k.edot, c_wave, bv_) : 0.0;
-      const double p_vol = volumetric_dUdJ(mat_, k.J);
-      const Sym6 Sm = sym_axpy(sym_add(Siso, Svisc), k.J * (p_vol - q), k.Cinv);
-      const bool finite = all_finite(Sm);
-      const double work = V0 * trapezoid_work(S_prev_[e], Sm, Eprev, k.E);
-      Eprev = k.E;  // Prony history has advanced to E
-      const Mat3 P = pk1_from_pk2(k.F, Sm);
-      add_pk1_forces(8, V0, P, Bm, fe);
-
-      double ehg_new = ehg_[e];
-      if (hg_on) {
-        double gam[32];
-        hourglass_gamma(&hX_[static_cast<size_t>(e) * 12], Bm, gam);
-        Vec3 q_hg[4];
-        if (hg_stiff) {
-          hourglass_amplitudes(gam, k.xe, q_hg);  // = sum gamma (x - X): gamma X = 0
-          add_hourglass_forces(gam, hgk_[e], q_hg, fe);
-          double sq = 0;
-          for (const Vec3& qa : q_hg) sq += qa.squaredNorm();
-          ehg_new = 0.5 * hgk_[e] * sq;
-        } else {
-          hourglass_amplitudes(gam, k.ve, q_hg);
-          const double c_hg = hgk_[e] * c_wave;
-          add_hourglass_forces(gam, c_hg, q_hg, fe);
-          double sq = 0;
-          for (const Vec3& qa : q_hg) sq += qa.squaredNorm();
-          ehg_new += c_hg * sq * dt;
+  // ---- stress, forces, hourglass, results ----
+  const V K = lv_set(mat_.K), rho = lv_set(mat_.rho);
+  for (int h = 0; h < NL; h += W) {
+    const int* eh = el + h;
+    const V V0 = lv_make(V0_[eh[0]], V0_[eh[1]], V0_[eh[2]], V0_[eh[3]]);
+    V Sp[6], Ep[6];
+    {
+      const double* rs[W] = {S_prev_[eh[0]].data(), S_prev_[eh[1]].data(),
+                             S_prev_[eh[2]].data(), S_prev_[eh[3]].data()};
+      lv_rows_to_lanes(rs, 6, Sp);
+      const double* re[W] = {E_prev_[eh[0]].data(), E_prev_[eh[1]].data(),
+                             E_prev_[eh[2]].data(), E_prev_[eh[3]].data()};
+      lv_rows_to_lanes(re, 6, Ep);
+    }
+    const V J = lv_load(Jk + h), ed = lv_load(edk + h);
+    const V tangent = lv_load(lanes.shear_tangent + h);
+    V E[6], dE[6], Sv[6];
+    for (int c = 0; c < 6; ++c) {
+      E[c] = lv_load(Ek[c] + h);
+      dE[c] = E[c] - Ep[c];
+      Sv[c] = zero;
+    }
+    // Prony recursion on the compact history (same arithmetic as prony_advance)
+    V hv[36];
+    if (np > 0) {
+      const size_t m = 6 * static_cast<size_t>(np);
+      const double* rh[W] = {&prony_h_[eh[0] * m], &prony_h_[eh[1] * m], &prony_h_[eh[2] * m],
+                             &prony_h_[eh[3] * m]};
+      lv_rows_to_lanes(rh, 6 * np, hv);
+      for (int k = 0; k < np; ++k) {
+        const V decay = lv_set(pf.decay[k]), ramp = lv_set(pf.ramp[k]);
+        const V twoG = lv_set(2.0 * mat_.G[k]);
+        for (int c = 0; c < 6; ++c) {
+          V& hk = hv[6 * k + c];
+          hk = decay * hk + ramp * dE[c];
+          Sv[c] += twoG * hk;
         }
       }
-      if (!finite) {
-        fail_[e] = 2;
-        continue;
-      }
-      S_prev_[e] = Sm;
-      eint_[e] += work;
-      ehg_[e] = ehg_new;
-      sigma_[e] = mat_to_sym((P * k.F.transpose()) * (1.0 / k.J));  // F S F^T / J
-      strain_[e] = lanes.log_lambda_max[l];
-      const double l_e =
-          characteristic_length(k.Cinv, mean_gradient_G0(8, Bm), 1.0, mat_.K, tangent);
-      dt_[e] = stable_step(l_e, c_wave, k.edot, bv_);
-      fail_[e] = 0;
     }
+    const V cw = lv_sqrt((K + 4.0 / 3.0 * tangent) / rho);  // wave_speed()
+    const M comp = ed < zero;
+    const V lq = lv_load(lbv + h);
+    const V q = lv_sel(comp, rho * lq * (bv_.q1 * lq * ed * ed - bv_.q2 * cw * ed), zero);
+    const V p_vol = K * (J - 1.0);  // volumetric_dUdJ()
+    const V s = J * (p_vol - q);
+    V Sm[6];
+    for (int c = 0; c < 6; ++c) Sm[c] = (lv_load(lanes.S[c] + h) + Sv[c]) + s * lv_load(Cik[c] + h);
+    V fin = Sm[0] * 0.0;  // 0: finite
+    for (int c = 1; c < 6; ++c) fin += Sm[c] * 0.0;
+    lv_store(fino + h, fin);
+    // Results go straight to the batch arrays when the W lanes are W elements that all passed
+    // (the common case), else to the block buffers, written back lane by lane below. Either
+    // way the same numbers: only where they are stored differs.
+    bool direct = h + W <= n;
+    {
+      const V Jr = lv_load(Jraw + h);
+      const M good = lv_finite(Jr) & (Jr > zero) & (fin == zero);
+      for (int i = 0; i < W; ++i) direct = direct && good[i] != 0;
+    }
+    direct_half[h / W] = direct;
+    double *rF[W], *rH[W], *rE[W], *rS[W], *rSig[W];
+    for (int i = 0; i < W; ++i) {
+      if (direct) {
+        const size_t e = static_cast<size_t>(e0 + h + i);
+        rF[i] = &force_[e * 24];
+        rH[i] = np > 0 ? &prony_h_[e * 6 * np] : nullptr;
+        rE[i] = E_prev_[e].data();
+        rS[i] = S_prev_[e].data();
+        rSig[i] = sigma_[e].data();
+      } else {
+        rF[i] = fo[h + i];
+        rH[i] = hno[h + i];
+        rE[i] = Eo[h + i];
+        rS[i] = Smo[h + i];
+        rSig[i] = sigo[h + i];
+      }
+    }
+    if (np > 0) lv_lanes_to_rows(hv, 6 * np, rH);
+    lv_lanes_to_rows(E, 6, rE);  // Prony history has advanced to E
+    lv_lanes_to_rows(Sm, 6, rS);
+    // trapezoidal work V0 (S_prev + S)/2 : (E - E_prev)
+    V work;
+    {
+      V Sa[6];
+      for (int c = 0; c < 6; ++c) Sa[c] = 0.5 * (Sp[c] + Sm[c]);
+      const V w = Sa[0] * dE[0] + Sa[1] * dE[1] + Sa[2] * dE[2] +
+                  2.0 * (Sa[3] * dE[3] + Sa[4] * dE[4] + Sa[5] * dE[5]);
+      work = V0 * w;
+    }
+    // P = F S
+    V F[9], P[9];
+    for (int c = 0; c < 9; ++c) F[c] = lv_load(Fk[c] + h);
+    for (int i = 0; i < 3; ++i) {
+      const V f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
+      P[3 * i] = f0 * Sm[0] + f1 * Sm[3] + f2 * Sm[5];
+      P[3 * i + 1] = f0 * Sm[3] + f1 * Sm[1] + f2 * Sm[4];
+      P[3 * i + 2] = f0 * Sm[5] + f1 * Sm[4] + f2 * Sm[2];
+    }
+    // nodal forces f_a = -V0 P B_a - coef sum_alpha gamma_alpha,a q_alpha
+    //   = -(V0 P - R) B_a - coef sum_alpha h_alpha,a q_alpha,
+    // R = coef sum_alpha q_alpha (x) hX_alpha
+    V Q[9], fa[24];
+    for (int c = 0; c < 9; ++c) Q[c] = V0 * P[c];
+    V ehg = lv_make(ehg_[eh[0]], ehg_[eh[1]], ehg_[eh[2]], ehg_[eh[3]]);
+    V qc[4][3];
+    if (hg_on) {
+      const V hk = lv_make(hgk_[eh[0]], hgk_[eh[1]], hgk_[eh[2]], hgk_[eh[3]]);
+      const V coef = hg_stiff ? hk : hk * cw;
+      V sq = zero;
+      for (int al = 0; al < 4; ++al) {
+        const V q0 = lv_load(qk[3 * al] + h), q1 = lv_load(qk[3 * al + 1] + h),
+                q2 = lv_load(qk[3 * al + 2] + h);
+        sq += q0 * q0 + q1 * q1 + q2 * q2;
+        qc[al][0] = coef * q0;
+        qc[al][1] = coef * q1;
+        qc[al][2] = coef * q2;
+      }
+      ehg = hg_stiff ? 0.5 * hk * sq : ehg + coef * sq * dt;
+      for (int al = 0; al < 4; ++al)
+        for (int j = 0; j < 3; ++j) {
+          const V hxj = lv_load(hXk[3 * al + j] + h);
+          for (int d = 0; d < 3; ++d) Q[3 * d + j] -= qc[al][d] * hxj;
+        }
+    }
+    V G0[6];
+    for (int c = 0; c < 6; ++c) G0[c] = zero;
+    for (int a = 0; a < 8; ++a) {
+      const V b0 = Bk[h / W][3 * a], b1 = Bk[h / W][3 * a + 1], b2 = Bk[h / W][3 * a + 2];
+      for (int d = 0; d < 3; ++d) {
+        V f = zero - (Q[3 * d] * b0 + Q[3 * d + 1] * b1 + Q[3 * d + 2] * b2);
+        if (hg_on)
+          for (int al = 0; al < 4; ++al) f -= kHourglassBase[al][a] * qc[al][d];
+        fa[3 * a + d] = f;
+      }
+      G0[0] += b0 * b0;
+      G0[1] += b1 * b1;
+      G0[2] += b2 * b2;
+      G0[3] += b0 * b1;
+      G0[4] += b1 * b2;
+      G0[5] += b2 * b0;
+    }
+    lv_lanes_to_rows(fa, 24, rF);
+    // Cauchy stress F S F^T / J = P F^T / J (symmetric part)
+    {
+      const V iJ = one / J;
+      V T[9];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          T[3 * i + j] = (P[3 * i] * F[3 * j] + P[3 * i + 1] * F[3 * j + 1] +
+                          P[3 * i + 2] * F[3 * j + 2]) * iJ;
+      const V sg[6] = {T[0], T[4], T[8], 0.5 * (T[1] + T[3]), 0.5 * (T[5] + T[7]),
+                       0.5 * (T[6] + T[2])};
+      lv_lanes_to_rows(sg, 6, rSig);
+    }
+    // stable step: l_e = 1/sqrt(2 C^-1 : G0), dt = l_e / (Qb + sqrt(Qb^2 + c^2))
+    {
+      V Ci[6];
+      for (int c = 0; c < 6; ++c) Ci[c] = lv_load(Cik[c] + h);
+      const V S = Ci[0] * G0[0] + Ci[1] * G0[1] + Ci[2] * G0[2] +
+                  2.0 * (Ci[3] * G0[3] + Ci[4] * G0[4] + Ci[5] * G0[5]);
+      const V le = one / lv_sqrt(2.0 * S);
+      const V Qb = lv_sel(comp, bv_.q2 * cw + bv_.q1 * le * (zero - ed), zero);
+      const V dtv = le / (Qb + lv_sqrt(Qb * Qb + cw * cw));
+      if (direct) {
+        const size_t e = static_cast<size_t>(e0 + h);
+        lv_store(&eint_[e], lv_load(&eint_[e]) + work);
+        lv_store(&ehg_[e], ehg);
+        lv_store(&strain_[e], lv_load(lanes.log_lambda_max + h));
+        lv_store(&dt_[e], dtv);
+        std::memset(&fail_[e], 0, W);
+      } else {
+        lv_store(worko + h, work);
+        lv_store(ehgo + h, ehg);
+        lv_store(dto + h, dtv);
+      }
+    }
+  }
+
+  // ---- write back ----
+  for (int l = 0; l < n; ++l) {
+    if (direct_half[l / W]) continue;
+    const int e = e0 + l;
+    if (!std::isfinite(Jraw[l])) {
+      fail_[e] = 2;
+      continue;
+    }
+    if (!(Jraw[l] > 0)) {
+      fail_[e] = 1;
+      continue;
+    }
+    std::memcpy(&force_[static_cast<size_t>(e) * 24], fo[l], sizeof fo[l]);
+    for (int k = 0; k < np; ++k)
+      std::memcpy(&prony_h_[(static_cast<size_t>(e) * np + k) * 6], hno[l] + 6 * k,
+                  6 * sizeof(double));
+    std::memcpy(E_prev_[e].data(), Eo[l], sizeof Eo[l]);  // Prony history has advanced to E
+    if (!(fino[l] == 0.0)) {
+      fail_[e] = 2;
+      continue;
+    }
+    std::memcpy(S_prev_[e].data(), Smo[l], sizeof Smo[l]);
+    std::memcpy(sigma_[e].data(), sigo[l], sizeof sigo[l]);
+    eint_[e] += worko[l];
+    ehg_[e] = ehgo[l];
+    strain_[e] = lanes.log_lambda_max[l];
+    dt_[e] = dto[l];
+    fail_[e] = 0;
   }
 }
 
