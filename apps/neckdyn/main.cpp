@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
         });
     sub->add_option("-j,--threads", cfg.threads, "OpenMP threads (default: all cores)")
         ->check(CLI::NonNegativeNumber);
+    sub->add_flag("--explicit-damping", cfg.explicit_damping,
+                  "integrate the damping of discrete elements on rigid bodies explicitly, as LS-DYNA "
+                  "(default: semi-implicit, see docs/theory.md)");
   };
 
   CLI::App* run = app.add_subcommand("run", "run a deck and write its run folder");

@@ -70,6 +70,7 @@ nlohmann::json parameters_json(const Model& m) {
 struct RunRecord {
   std::string deck, status = "running", message;
   int threads = 1;
+  bool implicit_damping = true;
   int64_t cycles = 0;
   double dt_min = 0, dt_max = 0, wall = 0, max_energy_error = 0, end_time = 0, added_mass = 0;
   nlohmann::json parameters;
@@ -80,6 +81,7 @@ struct RunRecord {
     j["version"] = NECKDYN_VERSION;
     j["parameters"] = parameters;
     j["threads"] = threads;
+    j["body_damping"] = implicit_damping ? "semi-implicit" : "explicit";
     j["cycles"] = cycles;
     j["dt_min"] = dt_min;
     j["dt_max"] = dt_max;
@@ -112,6 +114,7 @@ int run_deck_command(const RunConfig& cfg) {
   try {
     SimulationOptions so;
     so.threads = cfg.threads;
+    so.implicit_body_damping = !cfg.explicit_damping;
     sim = std::make_unique<Simulation>(model, so);
   } catch (const SetupError& e) {
     std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
@@ -121,6 +124,7 @@ int run_deck_command(const RunConfig& cfg) {
     return 3;
   }
   rec.threads = cfg.threads > 0 ? cfg.threads : omp_get_max_threads();
+  rec.implicit_damping = !cfg.explicit_damping;
   fs::create_directories(dir);
   rec.write(dir);
   RunOutputs out(dir, *sim);
@@ -192,6 +196,7 @@ int check_deck_command(const RunConfig& cfg) {
   try {
     SimulationOptions so;
     so.threads = cfg.threads;
+    so.implicit_body_damping = !cfg.explicit_damping;
     Simulation sim(model, so);
     std::printf("deck: %s\n", cfg.deck.c_str());
     if (!model.title.empty()) std::printf("title: %s\n", model.title.c_str());

@@ -146,6 +146,27 @@ double DiscreteSet::apply_deflection_limits(const double* x, double* v, double d
 
 void DiscreteSet::set_rigid_bodies(const RigidSet* rigids) { rigids_ = rigids; }
 
+void DiscreteSet::correct_implicit_damping(const RigidSet& rigids, double dt_avg, const double* v,
+                                           const double* v_prev) {
+  for (const CoupledElement& ce : coupled_elems_) {
+    double drate = 0.0;
+    for (int end = 0; end < 2; ++end) {
+      if (ce.body[end] >= 0) {
+        const Eigen::Vector3d dv = dt_avg * rigids.acceleration(ce.body[end]);
+        const Eigen::Vector3d dw = dt_avg * rigids.angular_acceleration(ce.body[end]);
+        for (int k = 0; k < 3; ++k) drate += ce.g[end][k] * dv[k] + ce.g[end][3 + k] * dw[k];
+      } else {
+        const int32_t nd = ce.node[end];
+        for (int k = 0; k < 3; ++k) drate += ce.g[end][k] * (v[3 * nd + k] - v_prev[3 * nd + k]);
+      }
+    }
+    const double dF = ce.c * drate;  // scaled
+    const int e = ce.e;
+    energy_[e] += 0.5 * dF * ce.dl;  // trapezoid of the last compute() with the applied force
+    if (scale_[e] != 0.0) state_[e].force += dF / scale_[e];
+  }
+}
+
 double DiscreteSet::compute(const double* x, const double* v, double t, double dt,
                             const std::vector<double>& mass, int32_t& dt_elem) {
   double dt_min = std::numeric_limits<double>::infinity();
@@ -156,6 +177,10 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
   const int nb = rigids_ ? rigids_->size() : 0;
   body_k_.assign(nb, {});
   body_c_.assign(nb, {});
+  const bool coupled = !implicit_.empty();
+  if (coupled) coupled_c_.assign(static_cast<size_t>(36) * nb * nb, 0.0);
+  node_terms_.clear();
+  coupled_elems_.clear();
   for (int e = 0; e < ne; ++e) {
     const int32_t a = n1_[e], b = n2_[e];
     double d[3], dv[3];
@@ -175,6 +200,7 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
     in.rate = rate;
     in.time = t;
     in.dt = dt;
+    const double state_prev_length = state_[e].started ? state_[e].length : in.length0;
     const discrete::DiscreteResult r = discrete::update(law_[e], state_[e], in);
     const double F = scale_[e] * r.force;
     energy_[e] += scale_[e] * r.energy_increment;
@@ -186,6 +212,60 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
     for (int k = 0; k < 3; ++k) {
       f[k] = F * n[k];       // tension pulls node 1 towards node 2
       f[3 + k] = -F * n[k];
+    }
+    // The coupled damping of the semi-implicit body step: rate = g . V with g = -G_a on end a's
+    // body, +G_b on end b's (G = [n, r x n] about the body's centre).
+    const double ce_all = scale_[e] * r.damping;
+    if (coupled && ce_all > 0.0) {
+      int bod[2];
+      double G[2][6];
+      for (int end = 0; end < 2; ++end) {
+        const int32_t nd = end == 0 ? a : b;
+        const double sgn = end == 0 ? -1.0 : 1.0;
+        bod[end] = rigids_ ? rigids_->body_of(nd) : -1;
+        if (bod[end] >= 0) {
+          const Eigen::Vector3d c = rigids_->state(bod[end]).x;
+          const Eigen::Vector3d rn =
+              Eigen::Vector3d(x[3 * nd] - c[0], x[3 * nd + 1] - c[1], x[3 * nd + 2] - c[2])
+                  .cross(Eigen::Vector3d(n[0], n[1], n[2]));
+          const double g6[6] = {n[0], n[1], n[2], rn[0], rn[1], rn[2]};
+          for (int i = 0; i < 6; ++i) G[end][i] = sgn * g6[i];
+        }
+      }
+      if (bod[0] >= 0 || bod[1] >= 0) {
+        CoupledElement ce;
+        ce.e = e;
+        ce.c = ce_all;
+        ce.dl = l - state_prev_length;
+        for (int end = 0; end < 2; ++end) {
+          ce.body[end] = bod[end];
+          ce.node[end] = end == 0 ? a : b;
+          if (bod[end] >= 0)
+            for (int i = 0; i < 6; ++i) ce.g[end][i] = G[end][i];
+          else
+            for (int k = 0; k < 3; ++k) ce.g[end][k] = (end == 0 ? -1.0 : 1.0) * n[k];
+        }
+        coupled_elems_.push_back(ce);
+      }
+      const size_t ld = static_cast<size_t>(6) * nb;
+      for (int i = 0; i < 2; ++i) {
+        if (bod[i] < 0) continue;
+        for (int j = 0; j < 2; ++j) {
+          if (bod[j] >= 0) {
+            for (int p = 0; p < 6; ++p)
+              for (int q = 0; q < 6; ++q)
+                coupled_c_[(6 * bod[i] + p) * ld + 6 * bod[j] + q] += ce_all * G[i][p] * G[j][q];
+          } else if (mass[j == 0 ? a : b] > 0.0) {
+            BodyNodeDamping t;
+            t.body = bod[i];
+            t.node = j == 0 ? a : b;
+            const double sj = j == 0 ? -1.0 : 1.0;
+            for (int p = 0; p < 6; ++p) t.cG[p] = ce_all * sj * G[i][p];
+            for (int k = 0; k < 3; ++k) t.n[k] = n[k];
+            node_terms_.push_back(t);
+          }
+        }
+      }
     }
     // Sums at the ends: per deformable node, or into the 6 x 6 matrices of the end's rigid body.
     for (int end = 0; end < 2; ++end) {
@@ -215,7 +295,13 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
     const double ma = mass[a], mb = mass[b];
     if (ma > 0.0 || mb > 0.0) {
       const double m_red = ma > 0.0 && mb > 0.0 ? ma * mb / (ma + mb) : std::max(ma, mb);
-      const double step = discrete::critical_time_step(m_red, scale_[e] * r.stiffness, scale_[e] * r.damping);
+      auto implicit_end = [&](int32_t nd) {
+        const int bo = rigids_ ? rigids_->body_of(nd) : -1;
+        return bo >= 0 ? (bo < static_cast<int>(implicit_.size()) && implicit_[bo] != 0) : mass[nd] <= 0.0;
+      };
+      const bool damping_implicit = !implicit_.empty() && implicit_end(a) && implicit_end(b);
+      const double step = discrete::critical_time_step(m_red, scale_[e] * r.stiffness,
+                                                       damping_implicit ? 0.0 : scale_[e] * r.damping);
       if (step < dt_min) {
         dt_min = step;
         dt_elem = e;
@@ -244,7 +330,8 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
       const Eigen::Matrix<double, 6, 6> B = S * A * S;
       return Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(B, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
     };
-    const double lk = lambda_max(body_k_[bi]), lc = lambda_max(body_c_[bi]);
+    const bool implicit = bi < static_cast<int>(implicit_.size()) && implicit_[bi];
+    const double lk = lambda_max(body_k_[bi]), lc = implicit ? 0.0 : lambda_max(body_c_[bi]);
     if (lk > 0.0 || lc > 0.0) {
       const double step = discrete::critical_time_step(1.0, std::max(lk, 0.0), std::max(lc, 0.0));
       if (step < dt_min) dt_min = step;

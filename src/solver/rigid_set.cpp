@@ -242,54 +242,131 @@ RigidSet::RigidSet(const Model& model, const std::vector<double>& X, std::vector
   base_.assign(model.prescribed_rigid.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
+bool RigidSet::free_body(int b) const {
+  for (bool c : constrained_[b])
+    if (c) return false;
+  const rigid::RigidBody& rb = bodies_[b];
+  return prescribed_[b].empty() && rb.m > 0.0 && rb.Ib.minCoeff() > 0.0;
+}
+
 double RigidSet::step(const Model& model, const double* f, const double g[3], double t, double dt,
-                      double dt_avg, double* x, double* v, const std::vector<Vector3d>* moments) {
+                      double dt_avg, double* x, double* v, const std::vector<Vector3d>* moments,
+                      const ImplicitDamping* damping) {
   double work = 0.0;
   const Vector3d gvec(g[0], g[1], g[2]);
-  for (int b = 0; b < size(); ++b) {
+  const int nb = size();
+  std::vector<Vector3d> F(nb), M(nb), dv(nb, Vector3d::Zero()), dw(nb, Vector3d::Zero());
+  std::vector<rigid::Prescription> presc(nb);
+  std::vector<uint8_t> driven(nb, 0);
+  for (int b = 0; b < nb; ++b) {
     const rigid::RigidBody& rb = bodies_[b];
-    rigid::RigidState& s = states_[b];
-    Vector3d F = -rb.m * gvec, M = Vector3d::Zero();
+    const rigid::RigidState& s = states_[b];
+    F[b] = -rb.m * gvec;
+    M[b] = Vector3d::Zero();
     for (int32_t n : nodes_[b]) {
       const Vector3d fn(f[3 * n], f[3 * n + 1], f[3 * n + 2]);
       const Vector3d r = Vector3d(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - s.x;
-      F += fn;
-      M += r.cross(fn);
+      F[b] += fn;
+      M[b] += r.cross(fn);
     }
-    if (moments) M += (*moments)[b];
-    rigid::Prescription presc;
-    bool any = false;
+    if (moments) M[b] += (*moments)[b];
     // *MAT_RIGID CMO = 1: translations (CON1) and rotations (CON2) held in global directions.
     for (int k = 0; k < 6; ++k)
       if (constrained_[b][k]) {
-        presc[k] = {rigid::Vad::Velocity, 0.0};
-        any = true;
+        presc[b][k] = {rigid::Vad::Velocity, 0.0};
+        driven[b] = 1;
       }
     for (int i : prescribed_[b]) {
       const PrescribedMotionRigid& pm = model.prescribed_rigid[i];
       if (t < pm.birth || t > pm.death) continue;
       const int k = rigid::dof_index(pm.dof);
       const Curve& c = model.curves[pm.curve];
-      any = true;
+      driven[b] = 1;
       if (pm.vad == 0) {
-        presc[k] = {rigid::Vad::Velocity, pm.sf * c.eval(t + 0.5 * dt)};
+        presc[b][k] = {rigid::Vad::Velocity, pm.sf * c.eval(t + 0.5 * dt)};
       } else if (pm.vad == 1) {
-        presc[k] = {rigid::Vad::Acceleration, pm.sf * c.eval(t)};
+        presc[b][k] = {rigid::Vad::Acceleration, pm.sf * c.eval(t)};
       } else {
         // Displacement relative to the state at BIRTH, as for nodes (no jump at activation).
-        if (std::isnan(base_[i])) base_[i] = k < 3 ? s.x[k] - rb.c0[k] : s.theta[k - 3];
-        presc[k] = {rigid::Vad::Displacement, base_[i] + pm.sf * (c.eval(t + dt) - c.eval(pm.birth))};
+        if (std::isnan(base_[i])) base_[i] = k < 3 ? states_[b].x[k] - rb.c0[k] : states_[b].theta[k - 3];
+        presc[b][k] = {rigid::Vad::Displacement, base_[i] + pm.sf * (c.eval(t + dt) - c.eval(pm.birth))};
       }
     }
+  }
+
+  auto advance = [&](int b, const Vector3d& Fb, const Vector3d& Mb) {
+    const rigid::RigidBody& rb = bodies_[b];
+    rigid::RigidState& s = states_[b];
     const Vector3d v_old = s.v, w_old = s.w;
-    const rigid::StepResult res = rigid::step(rb, s, F, M, dt, dt_avg, any ? &presc : nullptr);
+    const rigid::StepResult res = rigid::step(rb, s, Fb, Mb, dt, dt_avg, driven[b] ? &presc[b] : nullptr);
     const Vector3d f_ext = -rb.m * gvec + res.F_reaction;
     work += dt_avg * (f_ext.dot(0.5 * (v_old + s.v)) + res.M_reaction.dot(0.5 * (w_old + s.w)));
     reaction_f_[b] = res.F_reaction;
     reaction_m_[b] = res.M_reaction;
-    accel_[b] = dt_avg > 0.0 ? Vector3d((s.v - v_old) / dt_avg) : Vector3d::Zero();
-    alpha_[b] = dt_avg > 0.0 ? Vector3d((s.w - w_old) / dt_avg) : Vector3d::Zero();
+    dv[b] = s.v - v_old;
+    dw[b] = s.w - w_old;
+    accel_[b] = dt_avg > 0.0 ? Vector3d(dv[b] / dt_avg) : Vector3d::Zero();
+    alpha_[b] = dt_avg > 0.0 ? Vector3d(dw[b] / dt_avg) : Vector3d::Zero();
     place_body(b, x, v);
+  };
+
+  // Semi-implicit damping (docs/theory.md, "Damping on rigid bodies"): the free bodies K solve
+  // (M_KK + dt_avg C_KK) dV_K = dt_avg (F_K - C_Kj dV_j) with j the driven bodies (stepped first)
+  // and the deformable nodes at the elements' other ends (dv = v^n+1/2 - v^n-1/2, already
+  // known); each free body is then given F - (C dV)_K, the damping force at the end of the step.
+  std::vector<int> K;
+  if (damping && dt_avg > 0.0)
+    for (int b = 0; b < nb; ++b)
+      if (!driven[b] && free_body(b)) K.push_back(b);
+  if (K.empty()) {
+    for (int b = 0; b < nb; ++b) advance(b, F[b], M[b]);
+    return work;
+  }
+  for (int b = 0; b < nb; ++b)
+    if (driven[b] || !free_body(b)) advance(b, F[b], M[b]);
+  const std::vector<double>& C = *damping->bodies;
+  const size_t ld = static_cast<size_t>(6) * nb;
+  auto Cbb = [&](int bi, int p, int bj, int q) { return C[(6 * bi + p) * ld + 6 * bj + q]; };
+  const int nk = static_cast<int>(K.size());
+  std::vector<int> slot(nb, -1);
+  for (int i = 0; i < nk; ++i) slot[K[i]] = i;
+  // C_Kj dV_j of the driven bodies and the deformable nodes
+  Eigen::VectorXd known = Eigen::VectorXd::Zero(6 * nk);
+  for (int i = 0; i < nk; ++i)
+    for (int bj = 0; bj < nb; ++bj) {
+      if (slot[bj] >= 0) continue;
+      double V[6] = {dv[bj][0], dv[bj][1], dv[bj][2], dw[bj][0], dw[bj][1], dw[bj][2]};
+      for (int p = 0; p < 6; ++p)
+        for (int q = 0; q < 6; ++q) known[6 * i + p] += Cbb(K[i], p, bj, q) * V[q];
+    }
+  for (const auto& tn : *damping->nodes) {
+    const int i = slot[tn.body];
+    if (i < 0) continue;
+    const double* vn = &v[3 * tn.node];
+    const double* vp = &damping->v_prev[3 * tn.node];
+    const double rate = tn.n[0] * (vn[0] - vp[0]) + tn.n[1] * (vn[1] - vp[1]) + tn.n[2] * (vn[2] - vp[2]);
+    for (int p = 0; p < 6; ++p) known[6 * i + p] += tn.cG[p] * rate;
+  }
+  Eigen::MatrixXd CKK(6 * nk, 6 * nk);
+  for (int i = 0; i < nk; ++i)
+    for (int j = 0; j < nk; ++j)
+      for (int p = 0; p < 6; ++p)
+        for (int q = 0; q < 6; ++q) CKK(6 * i + p, 6 * j + q) = Cbb(K[i], p, K[j], q);
+  Eigen::MatrixXd A = dt_avg * CKK;
+  Eigen::VectorXd rhs(6 * nk);
+  for (int i = 0; i < nk; ++i) {
+    const rigid::RigidBody& rb = bodies_[K[i]];
+    for (int k = 0; k < 3; ++k) A(6 * i + k, 6 * i + k) += rb.m;
+    A.block<3, 3>(6 * i + 3, 6 * i + 3) += rigid::inertia_global(rb, states_[K[i]].R);
+    rhs.segment<3>(6 * i) = dt_avg * F[K[i]];
+    rhs.segment<3>(6 * i + 3) = dt_avg * M[K[i]];
+  }
+  rhs -= dt_avg * known;
+  const Eigen::VectorXd dV = A.ldlt().solve(rhs);
+  const Eigen::VectorXd corr = -(CKK * dV + known);
+  for (int i = 0; i < nk; ++i) {
+    const Vector3d Fc = corr.segment<3>(6 * i), Mc = corr.segment<3>(6 * i + 3);
+    advance(K[i], F[K[i]] + Fc, M[K[i]] + Mc);
   }
   return work;
 }

@@ -13,6 +13,15 @@
 
 namespace neckdyn {
 
+// A discrete element's damping between a rigid body and a deformable node (semi-implicit body
+// damping, see RigidSet::step): the body's generalized force changes by cG (n . dv_node).
+struct BodyNodeDamping {
+  int body = -1;
+  int32_t node = -1;
+  double cG[6] = {0, 0, 0, 0, 0, 0};  // s_body s_node c G_body, G = [n, r x n]
+  double n[3] = {0, 0, 0};
+};
+
 class RigidSet {
  public:
   // X: reference coordinates (3 per node). node_mass: lumped nodal masses from deformable
@@ -35,8 +44,27 @@ class RigidSet {
   // to n+1/2, n+1, places their nodes in x and gives them the velocities of n+1/2 in v.
   // Returns the external work of the step (body load and prescription reactions).
   // `moments`: extra moments on the bodies (from joints), one per body, or null.
+  // Semi-implicit damping input: the coupled damping matrix of the discrete elements on the
+  // bodies (DiscreteSet::coupled_damping, (6 nb)^2), their couplings to deformable nodes, and
+  // the nodes' velocities of the previous half step (v holds the new ones).
+  struct ImplicitDamping {
+    const std::vector<double>* bodies = nullptr;
+    const std::vector<BodyNodeDamping>* nodes = nullptr;
+    const double* v_prev = nullptr;
+  };
+  // `damping`: null for the plain explicit step. Else the damping of the bodies free of
+  // constraints and prescribed motion (free_body) is integrated semi-implicitly: their velocity
+  // changes solve (M + dt_avg C) dV = dt_avg (F - C_driven dV_driven), coupled through the
+  // elements between them, and each is given F - (C dV), the damping force at the end of the
+  // step (DiscreteSet::correct_implicit_damping then books that force in the elements' energy;
+  // docs/theory.md, "Damping on rigid bodies").
   double step(const Model& model, const double* f, const double g[3], double t, double dt, double dt_avg,
-              double* x, double* v, const std::vector<Eigen::Vector3d>* moments = nullptr);
+              double* x, double* v, const std::vector<Eigen::Vector3d>* moments = nullptr,
+              const ImplicitDamping* damping = nullptr);
+
+  // No *MAT_RIGID CMO constraint and no *BOUNDARY_PRESCRIBED_MOTION_RIGID on body b, positive
+  // mass and principal inertias: its damping may be integrated semi-implicitly.
+  bool free_body(int b) const;
 
   // Places the bodies' nodes at their current state (positions and velocities).
   void place(double* x, double* v) const;

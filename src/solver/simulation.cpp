@@ -88,6 +88,7 @@ struct Simulation::Impl {
 
   void build();
   void apply_mass_scaling();
+  double raise_mass_scaling(SolidBatch& B);  // DT2MS < 0 during the run; see the definition
   double force_pass(double dt_hist);  // forces + accelerations at x; returns stable Δt
   void assemble_and_accelerate();
   Energies energies() const;
@@ -229,7 +230,13 @@ void Simulation::Impl::build() {
       }
     phys_mass_total = before - moved;
     for (int b = 0; b < rigids->size(); ++b) phys_mass_total += rigids->mass(b);
-    if (discretes) discretes->set_rigid_bodies(rigids.get());
+    if (discretes) {
+      discretes->set_rigid_bodies(rigids.get());
+      std::vector<uint8_t> implicit(rigids->size(), 0);
+      if (options.implicit_body_damping)
+        for (int b = 0; b < rigids->size(); ++b) implicit[b] = rigids->free_body(b) ? 1 : 0;
+      discretes->set_implicit_bodies(std::move(implicit));
+    }
   }
   // Constraints.
   for (const Spc& s : model.spcs)
@@ -302,6 +309,44 @@ void Simulation::Impl::build() {
 
 // DT2MS < 0: elements whose step TSSFAC*dt_e is below TSSFAC*|DT2MS| get mass so that their
 // step equals the target (dt_e scales with sqrt(density)). Done once, in the reference state.
+// DT2MS < 0 during the run (LS-DYNA re-evaluates the scaling every cycle): an element whose step
+// TSSFAC dt_e fell below the target gets the density factor that brings it back to the target
+// (factors only grow; mass is never taken away). The mass goes to the element's nodes that are
+// not on rigid bodies, their velocities keep their momentum (v m / (m + dm)), and the kinetic
+// energy that this removes is booked as damping energy. Returns the batch's smallest step after.
+double Simulation::Impl::raise_mass_scaling(SolidBatch& B) {
+  const double floor_step = dt_target_ms / model.timestep.tssfac;  // the target without TSSFAC
+  double batch_min = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < B.size(); ++e) {
+    const double raw = B.element_step(e);
+    const double f_old = B.mass_scale(e);
+    if (raw * std::sqrt(f_old) >= floor_step) {
+      batch_min = std::min(batch_min, raw * std::sqrt(f_old));
+      continue;
+    }
+    const double f_new = (floor_step / raw) * (floor_step / raw);
+    const double dm = (f_new - f_old) * B.node_mass(e);
+    B.set_mass_scale(e, f_new);
+    batch_min = std::min(batch_min, floor_step);
+    for (int k = 0; k < B.nodes_per_element(); ++k) {
+      const int32_t i = B.nodes(e)[k];
+      if (dof_kind[3 * i] == kRigid) continue;
+      const double m_old = mass[i], m_new = m_old + dm;
+      for (int d = 0; d < 3; ++d) {
+        double& vk = v_half[3 * i + d];
+        if (dof_kind[3 * i + d] != kFree) continue;
+        const double v_new = vk * (m_old / m_new);
+        dissipated += 0.5 * (m_old * vk * vk - m_new * v_new * v_new);
+        vk = v_new;
+        v_now[3 * i + d] *= m_old / m_new;  // (the initial velocities, when this is the set-up pass)
+      }
+      mass[i] = m_new;
+      added += dm;
+    }
+  }
+  return batch_min;
+}
+
 void Simulation::Impl::apply_mass_scaling() {
   if (dt_target_ms <= 0.0) return;
   const double tssfac = model.timestep.tssfac;
@@ -348,8 +393,11 @@ double Simulation::Impl::force_pass(double dt_hist) {
           r.failed_nan ? "non-finite stress (NaN)" : "negative volume", el.id,
           model.parts[el.part].id, t, cycles));
     }
-    if (r.dt_min < dt_min) {
-      dt_min = r.dt_min;
+    double batch_min = r.dt_min;
+    if (dt_target_ms > 0.0 && model.timestep.tssfac * batch_min < dt_target_ms)
+      batch_min = raise_mass_scaling(B);
+    if (batch_min < dt_min) {
+      dt_min = batch_min;
       dt_solid = B.model_element(r.dt_elem);
     }
   }
@@ -572,9 +620,18 @@ void Simulation::step() {
 #pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
   for (int k = 0; k < n3; ++k) s.x[k] += s.dx_prev[k];
   // Rigid bodies: Newton-Euler step with the forces on their nodes at t^n, then their nodes.
-  if (s.rigids)
+  if (s.rigids) {
+    const bool implicit = s.discretes && s.options.implicit_body_damping;
+    RigidSet::ImplicitDamping damp;
+    if (implicit) {
+      damp.bodies = &s.discretes->coupled_damping();
+      damp.nodes = &s.discretes->body_node_damping();
+      damp.v_prev = s.v_prev.data();
+    }
     s.external_work += s.rigids->step(s.model, s.force.data(), g, s.t, dt, dt_avg, s.x.data(), s.v_half.data(),
-                                      s.joints ? &s.joint_moments : nullptr);
+                                      s.joints ? &s.joint_moments : nullptr, implicit ? &damp : nullptr);
+    if (implicit) s.discretes->correct_implicit_damping(*s.rigids, dt_avg, s.v_half.data(), s.v_prev.data());
+  }
   if (s.rigids)
     for (int b = 0; b < s.rigids->size(); ++b) {
       const rigid::RigidState& rs = s.rigids->state(b);

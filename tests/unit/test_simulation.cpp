@@ -148,3 +148,56 @@ TEST(Simulation, RigidBodyMergeIflag) {
     EXPECT_NEAR(b.x[2], 0.5, 1e-12);
   }
 }
+
+// DT2MS < 0 during the run (LS-DYNA re-evaluates the scaling every cycle): a free 10 mm cube
+// (the one of two_boxes) squeezed by its initial velocity field (x faces at +-0.5 m/s) and
+// drifting at 0.2 m/s in y, TSSFAC 0.1 (about 30 steps per vibration period). Its step at rest,
+// TSSFAC l/c = 0.1 x 1.5735e-4 s, is above the target 0.1 x 1.5e-4; compression (shorter
+// length, bulk viscosity) brings it below. With
+// scaling every step is the target, mass is added, and the momentum (0, M u0, 0) is kept
+// exactly (the added mass takes its share of the nodes' momentum); without, the step falls
+// below the target.
+namespace {
+std::string squeezed_cube(const std::string& timestep) {
+  std::string s = "*KEYWORD\n*CONTROL_TERMINATION\n2.0e-3\n" + timestep +
+                  "*PART\ncube\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_ELASTIC\n1,1000.0,1.0e6,0.3\n*NODE\n"
+                  "1,0,0,0\n2,0.01,0,0\n3,0.01,0.01,0\n4,0,0.01,0\n5,0,0,0.01\n6,0.01,0,0.01\n"
+                  "7,0.01,0.01,0.01\n8,0,0.01,0.01\n*ELEMENT_SOLID\n1,1\n1,2,3,4,5,6,7,8\n"
+                  "*INITIAL_VELOCITY_NODE\n";
+  for (int n : {1, 4, 5, 8}) s += std::to_string(n) + ",0.5,0.2,0\n";
+  for (int n : {2, 3, 6, 7}) s += std::to_string(n) + ",-0.5,0.2,0\n";
+  return s + "*END\n";
+}
+}  // namespace
+
+TEST(Simulation, SelectiveMassScalingDuringTheRunKeepsTheStepAndTheMomentum) {
+  const double target = 0.1 * 1.5e-4, M = 1000.0 * 1e-6;
+  ASSERT_GT(0.1 * box_step(0.01, 0.01, 0.01), target);
+  neckdyn::Simulation sim(model_of("ms_run", squeezed_cube("*CONTROL_TIMESTEP\n0.0,0.1,0,0.0,-1.5e-4\n")));
+  double worst_p = 0.0, worst_e = 0.0;
+  while (!sim.finished()) {
+    sim.step();
+    EXPECT_NEAR(sim.dt(), target, 1e-12 * target);
+    double p[3] = {0, 0, 0};
+    for (size_t i = 0; i < sim.mass().size(); ++i)
+      for (int d = 0; d < 3; ++d) p[d] += sim.mass()[i] * sim.v()[3 * i + d];
+    worst_p = std::max({worst_p, std::fabs(p[0]) / (M * 0.2), std::fabs(p[1] - M * 0.2) / (M * 0.2),
+                        std::fabs(p[2]) / (M * 0.2)});
+    worst_e = std::max(worst_e, std::fabs(sim.energies().energy_error));
+  }
+  std::printf("squeezed cube, DT2MS -1.5e-4: added mass %.4g kg (%.2f %% of %.4g), momentum error %.2e, "
+              "energy error max %.2e, damping energy %.3g J\n",
+              sim.added_mass(), 100 * sim.added_mass() / M, M, worst_p, worst_e, sim.energies().damping);
+  EXPECT_GT(sim.added_mass(), 0.0);
+  EXPECT_LT(worst_p, 1e-12);
+  EXPECT_LT(worst_e, 1e-2);
+  EXPECT_GE(sim.energies().damping, 0.0);  // adding mass at fixed momentum only removes energy
+
+  neckdyn::Simulation plain(model_of("ms_run_off", squeezed_cube("*CONTROL_TIMESTEP\n0.0,0.1\n")));
+  double dt_min = plain.initial_dt();
+  while (!plain.finished()) {
+    plain.step();
+    dt_min = std::min(dt_min, plain.dt());
+  }
+  EXPECT_LT(dt_min, target);  // the scaling above had work to do
+}

@@ -295,13 +295,19 @@ struct SimRun {
   neckdyn::Model model;
   std::unique_ptr<neckdyn::Simulation> sim;
   std::vector<int32_t> solid_of_eid;  // element id -> Model::solids index (ids are 1..n)
-  explicit SimRun(const std::string& deck, int threads = 0) {
+  explicit SimRun(const std::string& deck, int threads = 0) : SimRun(deck, options(threads)) {}
+  SimRun(const std::string& deck, const neckdyn::SimulationOptions& opt) {
     model = neckdyn::read_deck(deck);
-    sim = std::make_unique<neckdyn::Simulation>(model, neckdyn::SimulationOptions{threads});
+    sim = std::make_unique<neckdyn::Simulation>(model, opt);
     int64_t maxid = 0;
     for (const auto& e : model.solids) maxid = std::max(maxid, e.id);
     solid_of_eid.assign(static_cast<size_t>(maxid + 1), -1);
     for (size_t i = 0; i < model.solids.size(); ++i) solid_of_eid[model.solids[i].id] = static_cast<int32_t>(i);
+  }
+  static neckdyn::SimulationOptions options(int threads) {
+    neckdyn::SimulationOptions o;
+    o.threads = threads;
+    return o;
   }
   int32_t node(int64_t id) const { return model.node_index.at(id); }
   Eigen::Vector3d x(int64_t id) const {

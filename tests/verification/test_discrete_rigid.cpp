@@ -652,3 +652,126 @@ TEST(DiscreteRigid, RbdoutAndDeforcFiles) {
 }
 
 }  // namespace
+
+// i. Semi-implicit damping on free rigid bodies (docs/theory.md, "Damping on rigid bodies").
+//    Two free bodies (m1 = 1 kg, m2 = 2 kg) joined along x by a damper c = 1000 N s/m through
+//    their centres, initial relative velocity w0. The coupled update (M + dt_avg C) dV = dt_avg F
+//    gives for the relative velocity w^{n+1/2} = w^{n-1/2} / (1 + dt_avg c / m_red), m_red =
+//    m1 m2 / (m1 + m2): the backward-Euler factor, stable and of one sign for any step, and
+//    the momentum m1 v1 + m2 v2 unchanged (the correction forces are equal and opposite). The
+//    fully explicit update needs dt < 2 m1 / c = 2 ms on body 1 alone.
+struct TwoBodyDamper {
+  double m1 = 1.0, m2 = 2.0, c = 1000.0, w0 = 1.0;
+  std::string deck(double dtinit, double endtim, double gravity = 0.0) const {
+    DDeck d;
+    d.node(4, 0.0, 0.0, 0.0, 0);  // body 1's centre
+    d.node(5, 0.5, 0.0, 0.0, 0);  // body 2's centre
+    Matrix3d I = Matrix3d::Identity() * 1e-3;
+    d.rigid_inertia(1, 1, 1, Vector3d(0, 0, 0), m1, I);
+    d.rigid_inertia(2, 2, 2, Vector3d(0.5, 0, 0), m2, 2.0 * I);
+    d.extra_node(1, 4);
+    d.extra_node(2, 5);
+    d.section_discrete(3);
+    d.damper(3, c);
+    d.part(3, 3, 3);
+    d.discrete(1, 3, 4, 5);
+    // body 2 moves away at w0 relative to body 1, total momentum zero
+    d.rigid_velocity(1, Vector3d(-w0 * m2 / (m1 + m2), 0, 0), Vector3d::Zero());
+    d.rigid_velocity(2, Vector3d(w0 * m1 / (m1 + m2), 0, 0), Vector3d::Zero());
+    if (gravity != 0.0) {
+      d.curve(9, {0.0, 100.0}, {1.0, 1.0});
+      d.body_z(9, gravity);
+    }
+    d.timestep2(dtinit, 0.9);
+    d.termination(endtim);
+    return d.write("two_body_damper");
+  }
+};
+
+TEST(DiscreteRigid, ImplicitBodyDampingLargeStep) {
+  const TwoBodyDamper p;
+  const double mred = p.m1 * p.m2 / (p.m1 + p.m2);
+  const double dt = 0.01;  // 5 x the explicit limit; dt c / m_red = 15
+  SimRun r(p.deck(dt, 0.2));
+  double w_expected = p.w0, worst_w = 0, worst_p = 0;
+  int n = 0;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    EXPECT_DOUBLE_EQ(r.sim->dt(), dt) << "the damper must not limit the step";
+    const double dt_avg = n == 0 ? 0.5 * dt : dt;
+    w_expected /= 1.0 + dt_avg * p.c / mred;
+    ++n;
+    const auto b1 = r.sim->rigid_body_result(0), b2 = r.sim->rigid_body_result(1);
+    const double w = b2.v[0] - b1.v[0];
+    EXPECT_GT(w, 0.0) << "relative velocity changed sign at step " << n;
+    worst_w = std::max(worst_w, std::fabs(w - w_expected) / p.w0);
+    worst_p = std::max(worst_p, std::fabs(p.m1 * b1.v[0] + p.m2 * b2.v[0]) / (p.m1 * p.w0));
+    EXPECT_NEAR(b1.v[1], 0.0, 1e-15);
+    EXPECT_NEAR(b1.w[2], 0.0, 1e-15);
+  }
+  std::printf("implicit damping, dt c/m_red = %.1f: %d steps, |w - backward Euler| max %.2e, momentum %.2e, "
+              "energy_error %.2e\n", dt * p.c / mred, n, worst_w, worst_p, r.sim->energies().energy_error);
+  EXPECT_EQ(n, 20);
+  EXPECT_LT(worst_w, 1e-12);
+  EXPECT_LT(worst_p, 1e-12);
+  // No energy is created: kinetic + internal stays at or below the initial kinetic energy. (At
+  // this step the damper's trapezoidal energy is far from the kinetic energy lost: the whole
+  // relative motion is damped out within the first steps; the bookkeeping converges with the
+  // step, see the next test.)
+  const neckdyn::Energies en = r.sim->energies();
+  EXPECT_LE(en.energy_error, 0.0);
+  EXPECT_GT(en.energy_error, -1.0);
+  EXPECT_GT(en.internal, 0.0);
+}
+
+TEST(DiscreteRigid, ImplicitBodyDampingConvergesToClosedForm) {
+  // Small step: w(t) = w0 exp(-c t / m_red); first order in dt (backward Euler): at
+  // dt c / m_red = 0.015 the relative error at t = 2 m_red / c is about 2 x 0.015 / 2 = 1.5 %.
+  const TwoBodyDamper p;
+  const double mred = p.m1 * p.m2 / (p.m1 + p.m2), tau = mred / p.c;
+  const double dt = 0.015 * tau;
+  SimRun r(p.deck(dt, 2.0 * tau));
+  while (!r.sim->finished()) r.sim->step();
+  const auto b1 = r.sim->rigid_body_result(0), b2 = r.sim->rigid_body_result(1);
+  const double t_half = r.sim->time() - 0.5 * dt;  // the velocities are those of t^{n-1/2}
+  const double w_exact = p.w0 * std::exp(-t_half / tau);
+  std::printf("implicit damping, dt c/m_red = 0.015: w = %.8g, closed form %.8g (rel %.2e)\n", b2.v[0] - b1.v[0],
+              w_exact, (b2.v[0] - b1.v[0]) / w_exact - 1);
+  EXPECT_NEAR((b2.v[0] - b1.v[0]) / w_exact, 1.0, 0.02);
+  // Energy: the damper's internal energy (trapezoid with the force the bodies were given) and
+  // the kinetic energy balance to second order in dt c / m_red (measured 3.4e-2, 4.9e-3, 4.8e-4
+  // at 0.5, 0.2, 0.045; the explicit update at its limit 1.8: 0.5).
+  std::printf("energy_error %.3e\n", r.sim->energies().energy_error);
+  EXPECT_LT(std::fabs(r.sim->energies().energy_error), 1e-3);
+}
+
+TEST(DiscreteRigid, ImplicitBodyDampingLeavesUniformMotionAlone) {
+  // Gravity on both bodies: the damper sees no change of the relative velocity from it, so the
+  // common fall is exactly free fall (a body-by-body implicit damping would slow it, as if the
+  // damper added mass dt c to each body).
+  const TwoBodyDamper p;
+  const double dt = 0.01, g = 9.81;
+  SimRun r(p.deck(dt, 0.2, g));
+  int n = 0;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    ++n;
+    const double t_half = r.sim->time() - 0.5 * dt;
+    for (int b = 0; b < 2; ++b)
+      EXPECT_NEAR(r.sim->rigid_body_result(b).v[2], -g * t_half, 1e-12) << "body " << b << " step " << n;
+  }
+}
+
+TEST(DiscreteRigid, ExplicitBodyDampingOptionKeepsTheDampingLimit) {
+  // SimulationOptions::implicit_body_damping = false: LS-DYNA's fully explicit update, whose
+  // step is limited by the damping of the relative motion: w' = -(c / m_red) w, stable for
+  // dt < 2 m_red / c, so dt = TSSFAC 2 m_red / c = 0.9 x 2 (2/3) / 1000 = 1.2 ms.
+  const TwoBodyDamper p;
+  neckdyn::SimulationOptions opt;
+  opt.implicit_body_damping = false;
+  SimRun r(p.deck(0.01, 0.05), opt);
+  r.sim->step();
+  r.sim->step();
+  const double mred = p.m1 * p.m2 / (p.m1 + p.m2);
+  EXPECT_NEAR(r.sim->dt(), 0.9 * 2.0 * mred / p.c, 1e-12);
+}

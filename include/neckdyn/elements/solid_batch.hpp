@@ -65,6 +65,9 @@ class SolidBatch {
   // Mass scaling: element e's nodal masses are multiplied by `factor` (>= 1) by the solver; its
   // stable step then grows by sqrt(factor). Forces and energies use the physical density.
   void set_mass_scale(int e, double factor);
+  double mass_scale(int e) const { return dt_scale_.empty() ? 1.0 : dt_scale_[e] * dt_scale_[e]; }
+  // Stable step of element e at the last compute(), without TSSFAC and without mass scaling.
+  double element_step(int e) const { return dt_[e]; }
 
   // Stable step of each element at positions x, without TSSFAC (for checks and mass scaling).
   void element_steps(const double* x, std::vector<double>& dt_out) const;

@@ -12,6 +12,7 @@ struct RunConfig {
   std::string out_dir;  // empty: "<deck stem>.out" beside the current directory
   int threads = 0;      // 0: OpenMP default
   bool quiet = false;   // no progress lines
+  bool explicit_damping = false;  // --explicit-damping: SimulationOptions::implicit_body_damping off
   std::vector<std::pair<std::string, std::string>> overrides;  // --set NAME=VALUE
 };
 

@@ -35,6 +35,9 @@ struct Energies {
 
 struct SimulationOptions {
   int threads = 0;  // 0: OpenMP default
+  // Damping of discrete elements on free rigid bodies integrated semi-implicitly (stable for any
+  // step; docs/theory.md, "Damping on rigid bodies"). false: fully explicit, as LS-DYNA.
+  bool implicit_body_damping = true;
 };
 
 class Simulation {
