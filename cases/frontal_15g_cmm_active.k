@@ -4,7 +4,8 @@ neck model: frontal 15 g (NBDL volunteer T1 input), CMM, active muscles
 $ Written by cases/make_cases.py. Units: m, kg, s, N, Pa. Axes: x forward, y left, z up.
 $ Variant: continuum muscle model (Ogden + Prony solids + Hill springs).
 $ Muscles: activated after the reflex delay (materials/activation.csv).
-$ Parameters for sweeps: ENDT end time, PULSE scale on the T1 pulse, GRAV gravity (m/s^2,
+$ Parameters for sweeps: ENDT end time, PULSE scale on the T1 pulse, DT2MS mass scaling (< 0:
+$ minimum step / TSSFAC, 0 = off), GRAV gravity (m/s^2,
 $ 0 = off: the decks start from the undeformed neutral posture, with no muscle tone to hold
 $ the head against gravity), plus those of the included decks (docs/model.md, Parameters).
 *PARAMETER
@@ -13,6 +14,7 @@ R PULSE          1.0
 R GRAV           0.0
 R DTOUT        0.001
 R DTPLOT        0.01
+R DT2MS     -1.5e-05
 *INCLUDE
 ../materials/skeleton.k
 *INCLUDE
@@ -55,8 +57,8 @@ $#    lcid        sf
 $#  endtim
      &ENDT
 *CONTROL_TIMESTEP
-$#  dtinit    tssfac
-       0.0       0.9
+$#  dtinit    tssfac      isdo    tslimt     dt2ms
+       0.0       0.9         0       0.0    &DT2MS
 *DATABASE_GLSTAT
     &DTOUT
 *DATABASE_MATSUM

@@ -32,11 +32,18 @@ def case(load, variant, active):
          "$ Written by cases/make_cases.py. Units: m, kg, s, N, Pa. Axes: x forward, y left, z up.",
          f"$ Variant: {vwhat}.",
          f"$ Muscles: {'activated after the reflex delay (materials/activation.csv)' if active else 'passive (activation 0)'}.",
-         "$ Parameters for sweeps: ENDT end time, PULSE scale on the T1 pulse, GRAV gravity (m/s^2,",
+         "$ Parameters for sweeps: ENDT end time, PULSE scale on the T1 pulse, DT2MS mass scaling (< 0:",
+         "$ minimum step / TSSFAC, 0 = off), GRAV gravity (m/s^2,",
          "$ 0 = off: the decks start from the undeformed neutral posture, with no muscle tone to hold",
          "$ the head against gravity), plus those of the included decks (docs/model.md, Parameters).",
          "*PARAMETER"]
-    for name, val in (("ENDT", endt), ("PULSE", 1.0), ("GRAV", 0.0), ("DTOUT", 0.001), ("DTPLOT", 0.01)):
+    # DT2MS < 0: selective mass scaling with the minimum step TSSFAC |DT2MS| (LS-DYNA); the CMM's
+    # most stretched end-plate elements stiffen (Ogden alpha = 12) and would take the step from
+    # 14 to 5 us (docs/performance.md: about 4 % of the muscle mass added, head kinematics
+    # unchanged to 0.001 in the ratings). 0 = off.
+    dt2ms = -1.5e-5 if variant == "cmm" else 0.0
+    for name, val in (("ENDT", endt), ("PULSE", 1.0), ("GRAV", 0.0), ("DTOUT", 0.001), ("DTPLOT", 0.01),
+                      ("DT2MS", dt2ms)):
         L.append(f"{'R ' + name:<10}{val:>10}")
     for f in ["../materials/skeleton.k", "../meshes/skeleton.k",
               "../materials/muscles_hill.k", "../meshes/muscles_hill.k"] + vfiles + [act, f"pulses/{load}.k"]:
@@ -52,7 +59,8 @@ def case(load, variant, active):
           f"{0.0:>20.1f}{1.0:>20.1f}", f"{10.0:>20.1f}{1.0:>20.1f}",
           "*LOAD_BODY_Z", "$#    lcid        sf", f"{9901:>10}{'1.0':>10}",
           "*CONTROL_TERMINATION", "$#  endtim", f"{'&ENDT':>10}",
-          "*CONTROL_TIMESTEP", "$#  dtinit    tssfac", f"{'0.0':>10}{'0.9':>10}",
+          "*CONTROL_TIMESTEP", "$#  dtinit    tssfac      isdo    tslimt     dt2ms",
+          f"{'0.0':>10}{'0.9':>10}{'0':>10}{'0.0':>10}{'&DT2MS':>10}",
           "*DATABASE_GLSTAT", f"{'&DTOUT':>10}",
           "*DATABASE_MATSUM", f"{'&DTOUT':>10}",
           "*DATABASE_RBDOUT", f"{'&DTOUT':>10}",

@@ -750,6 +750,12 @@ void read_control_timestep(CardReader& r, DeckState& s) {
   }
   bool bad = reject_nonzero(r, c, "LCTM", "a curve limiting the time step is not available");
   bad |= reject_nonzero(r, c, "MS1ST", "mass scaling only in the first step is not available");
+  if (c.real("DT2MS") > 0) {
+    r.error(c.where("DT2MS"), "DT2MS",
+            "DT2MS > 0 (scaling every element to one step) is not available; a negative value scales "
+            "only the elements whose step is below TSSFAC*|DT2MS|");
+    bad = true;
+  }
   if (bad) return;
   ControlTimestep& t = s.model.timestep;
   t.dtinit = c.real("DTINIT");

@@ -312,8 +312,9 @@ void Simulation::Impl::build() {
 // DT2MS < 0 during the run (LS-DYNA re-evaluates the scaling every cycle): an element whose step
 // TSSFAC dt_e fell below the target gets the density factor that brings it back to the target
 // (factors only grow; mass is never taken away). The mass goes to the element's nodes that are
-// not on rigid bodies, their velocities keep their momentum (v m / (m + dm)), and the kinetic
-// energy that this removes is booked as damping energy. Returns the batch's smallest step after.
+// not on rigid bodies and moves with them: velocities are kept, and the kinetic energy the new
+// mass brings, dm |v|^2 / 2, is booked as external work (docs/theory.md, "Mass scaling").
+// Returns the batch's smallest step after.
 double Simulation::Impl::raise_mass_scaling(SolidBatch& B) {
   const double floor_step = dt_target_ms / model.timestep.tssfac;  // the target without TSSFAC
   double batch_min = std::numeric_limits<double>::infinity();
@@ -331,16 +332,10 @@ double Simulation::Impl::raise_mass_scaling(SolidBatch& B) {
     for (int k = 0; k < B.nodes_per_element(); ++k) {
       const int32_t i = B.nodes(e)[k];
       if (dof_kind[3 * i] == kRigid) continue;
-      const double m_old = mass[i], m_new = m_old + dm;
-      for (int d = 0; d < 3; ++d) {
-        double& vk = v_half[3 * i + d];
-        if (dof_kind[3 * i + d] != kFree) continue;
-        const double v_new = vk * (m_old / m_new);
-        dissipated += 0.5 * (m_old * vk * vk - m_new * v_new * v_new);
-        vk = v_new;
-        v_now[3 * i + d] *= m_old / m_new;  // (the initial velocities, when this is the set-up pass)
-      }
-      mass[i] = m_new;
+      const double* vi = &v_now[3 * i];
+      if (cycles > 0)  // (at the set-up pass the initial kinetic energy already counts it)
+        external_work += 0.5 * dm * (vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
+      mass[i] += dm;
       added += dm;
     }
   }
@@ -441,8 +436,8 @@ double Simulation::Impl::force_pass(double dt_hist) {
       dt_discrete = -1;
     }
   }
+  // (DT2MS < 0 is a floor, LS-DYNA's "minimum time step size permitted": the step may be larger.)
   double dt = model.timestep.tssfac * dt_min;
-  if (dt_target_ms > 0.0) dt = std::min(dt, dt_target_ms);
   if (!std::isfinite(dt)) {
     if (model.timestep.dtinit > 0.0) dt = model.timestep.dtinit;
     else throw SetupError("no element limits the time step; give DTINIT in *CONTROL_TIMESTEP");

@@ -66,7 +66,12 @@ TEST(Simulation, SelectiveMassScalingAddsMassToSlowElementsOnly) {
   for (double m : sim.mass()) sum += m;
   EXPECT_NEAR(sum, 1000.0 * (1e-6 + 1e-7) + added, 1e-12 * sum);
   for (int i = 0; i < 20; ++i) sim.step();
-  EXPECT_NEAR(sim.dt(), target, 1e-12 * target);
+  // DT2MS < 0 is a floor (LS-DYNA: the minimum step permitted), not a cap. The plate was scaled
+  // with the set-up step, which counts the linear bulk viscosity (Q2 = 0.06) as at edot <= 0:
+  // dt = l / (c (0.06 + sqrt(1 + 0.06^2))) = l / (1.0618 c). At rest round-off makes edot either
+  // sign, so the running step is the target or 1.0618 x the target (the q2 term off).
+  const double ratio = sim.dt() / target, q2_off = 0.06 + std::sqrt(1.0 + 0.06 * 0.06);
+  EXPECT_TRUE(std::fabs(ratio - 1.0) < 1e-9 || std::fabs(ratio - q2_off) < 1e-9) << "dt / target = " << ratio;
 }
 
 // *LOAD_BODY_Z with a constant 9.81 on a free cube: every node accelerates at -9.81 in z, and
@@ -151,12 +156,12 @@ TEST(Simulation, RigidBodyMergeIflag) {
 
 // DT2MS < 0 during the run (LS-DYNA re-evaluates the scaling every cycle): a free 10 mm cube
 // (the one of two_boxes) squeezed by its initial velocity field (x faces at +-0.5 m/s) and
-// drifting at 0.2 m/s in y, TSSFAC 0.1 (about 30 steps per vibration period). Its step at rest,
-// TSSFAC l/c = 0.1 x 1.5735e-4 s, is above the target 0.1 x 1.5e-4; compression (shorter
-// length, bulk viscosity) brings it below. With
-// scaling every step is the target, mass is added, and the momentum (0, M u0, 0) is kept
-// exactly (the added mass takes its share of the nodes' momentum); without, the step falls
-// below the target.
+// drifting at u0 = 0.2 m/s in y, TSSFAC 0.1 (about 30 steps per vibration period). Its step at
+// rest, TSSFAC l/c = 0.1 x 1.5735e-4 s, is above the target 0.1 x 1.5e-4; compression (shorter
+// length, bulk viscosity) brings it below. With scaling no step is below the target, mass is
+// added and moves with its nodes: the momentum is (0, (M + added) u0, 0) exactly (the field is
+// symmetric, all nodes get the same mass), and the energy balance holds with the added mass's
+// kinetic energy counted as external work. Without scaling the step falls below the target.
 namespace {
 std::string squeezed_cube(const std::string& timestep) {
   std::string s = "*KEYWORD\n*CONTROL_TERMINATION\n2.0e-3\n" + timestep +
@@ -171,27 +176,25 @@ std::string squeezed_cube(const std::string& timestep) {
 }  // namespace
 
 TEST(Simulation, SelectiveMassScalingDuringTheRunKeepsTheStepAndTheMomentum) {
-  const double target = 0.1 * 1.5e-4, M = 1000.0 * 1e-6;
+  const double target = 0.1 * 1.5e-4, M = 1000.0 * 1e-6, u0 = 0.2;
   ASSERT_GT(0.1 * box_step(0.01, 0.01, 0.01), target);
   neckdyn::Simulation sim(model_of("ms_run", squeezed_cube("*CONTROL_TIMESTEP\n0.0,0.1,0,0.0,-1.5e-4\n")));
   double worst_p = 0.0, worst_e = 0.0;
   while (!sim.finished()) {
     sim.step();
-    EXPECT_NEAR(sim.dt(), target, 1e-12 * target);
+    EXPECT_GE(sim.dt(), target * (1 - 1e-12));
     double p[3] = {0, 0, 0};
     for (size_t i = 0; i < sim.mass().size(); ++i)
       for (int d = 0; d < 3; ++d) p[d] += sim.mass()[i] * sim.v()[3 * i + d];
-    worst_p = std::max({worst_p, std::fabs(p[0]) / (M * 0.2), std::fabs(p[1] - M * 0.2) / (M * 0.2),
-                        std::fabs(p[2]) / (M * 0.2)});
+    const double P = (M + sim.added_mass()) * u0;
+    worst_p = std::max({worst_p, std::fabs(p[0]) / P, std::fabs(p[1] - P) / P, std::fabs(p[2]) / P});
     worst_e = std::max(worst_e, std::fabs(sim.energies().energy_error));
   }
   std::printf("squeezed cube, DT2MS -1.5e-4: added mass %.4g kg (%.2f %% of %.4g), momentum error %.2e, "
-              "energy error max %.2e, damping energy %.3g J\n",
-              sim.added_mass(), 100 * sim.added_mass() / M, M, worst_p, worst_e, sim.energies().damping);
+              "energy error max %.2e\n", sim.added_mass(), 100 * sim.added_mass() / M, M, worst_p, worst_e);
   EXPECT_GT(sim.added_mass(), 0.0);
   EXPECT_LT(worst_p, 1e-12);
   EXPECT_LT(worst_e, 1e-2);
-  EXPECT_GE(sim.energies().damping, 0.0);  // adding mass at fixed momentum only removes energy
 
   neckdyn::Simulation plain(model_of("ms_run_off", squeezed_cube("*CONTROL_TIMESTEP\n0.0,0.1\n")));
   double dt_min = plain.initial_dt();
