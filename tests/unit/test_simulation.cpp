@@ -204,3 +204,75 @@ TEST(Simulation, SelectiveMassScalingDuringTheRunKeepsTheStepAndTheMomentum) {
   }
   EXPECT_LT(dt_min, target);  // the scaling above had work to do
 }
+
+// The element pass is one parallel loop over the blocks of all batches (parts), from 1 024 solids
+// in the model: a block of 16 x 10 x 8 = 1 280 elements in three parts of at most 480 (each part
+// a batch below the old per-batch threshold), two ELFORM 1 and one ELFORM 2 (units of unequal
+// cost), Ogden material, a non-uniform initial velocity field. 1 and 2 threads must give bitwise
+// identical positions, velocities, element stresses and steps.
+namespace {
+std::string three_part_block() {
+  const int nx = 16, ny = 10, nz = 8;
+  const double h = 0.002;
+  auto nid = [&](int i, int j, int k) { return 1 + i + (nx + 1) * (j + (ny + 1) * k); };
+  std::string s = "*KEYWORD\n*CONTROL_TERMINATION\n1.0\n";
+  s += "*MAT_OGDEN_RUBBER\n1,1060.0,0.49,0\n28643.0,172000.0\n12.0,0.5\n";
+  s += "*SECTION_SOLID\n1,1\n*SECTION_SOLID\n2,2\n";
+  for (int p = 1; p <= 3; ++p)
+    s += "*PART\npart " + std::to_string(p) + "\n" + std::to_string(p) + "," + (p == 3 ? "2" : "1") + ",1\n";
+  s += "*NODE\n";
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i)
+        s += std::to_string(nid(i, j, k)) + "," + std::to_string(i * h) + "," + std::to_string(j * h) + "," +
+             std::to_string(k * h) + "\n";
+  s += "*ELEMENT_SOLID\n";
+  int eid = 1;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int part = i < 6 ? 1 : (i < 11 ? 2 : 3);
+        s += std::to_string(eid++) + "," + std::to_string(part) + "\n";
+        const int n[8] = {nid(i, j, k), nid(i + 1, j, k), nid(i + 1, j + 1, k), nid(i, j + 1, k),
+                          nid(i, j, k + 1), nid(i + 1, j, k + 1), nid(i + 1, j + 1, k + 1), nid(i, j + 1, k + 1)};
+        for (int a = 0; a < 8; ++a) s += std::to_string(n[a]) + (a < 7 ? "," : "\n");
+      }
+  s += "*INITIAL_VELOCITY_NODE\n";
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        const int n = nid(i, j, k);
+        s += std::to_string(n) + "," + std::to_string(-0.3 * i + 0.2 * std::sin(1.3 * n)) + "," +
+             std::to_string(0.1 * std::cos(0.7 * n)) + "," + std::to_string(0.05 * k) + "\n";
+      }
+  return s + "*END\n";
+}
+}  // namespace
+
+TEST(Simulation, ElementPassOverManySmallPartsIsThreadCountIndependent) {
+  const neckdyn::Model m = model_of("three_parts", three_part_block());
+  ASSERT_EQ(m.solids.size(), 1280u);
+  neckdyn::SimulationOptions o1, o2;
+  o1.threads = 1;
+  o2.threads = 2;
+  neckdyn::Simulation a(m, o1);
+  for (int i = 0; i < 30; ++i) a.step();
+  const std::vector<double> xa = a.x(), va = a.v();
+  const double dta = a.dt();
+  std::vector<neckdyn::Simulation::ElementResult> ra;
+  for (int e = 0; e < 1280; ++e) ra.push_back(a.element_result(e));
+  neckdyn::Simulation b(m, o2);
+  for (int i = 0; i < 30; ++i) b.step();
+  EXPECT_EQ(b.dt(), dta);
+  EXPECT_TRUE(b.x() == xa);
+  EXPECT_TRUE(b.v() == va);
+  for (int e = 0; e < 1280; ++e) {
+    const auto r = b.element_result(e);
+    for (int c = 0; c < 6; ++c) ASSERT_EQ(r.stress[c], ra[e].stress[c]) << "element " << e;
+    ASSERT_EQ(r.energy_density, ra[e].energy_density) << "element " << e;
+  }
+  // the motion is not trivial: the block deforms
+  double max_dx = 0.0;
+  for (size_t k = 0; k < xa.size(); ++k) max_dx = std::max(max_dx, std::fabs(xa[k] - m.node_x[k / 3][k % 3]));
+  EXPECT_GT(max_dx, 1e-6);
+}
