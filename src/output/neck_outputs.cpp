@@ -296,7 +296,9 @@ void NeckOutputs::Impl::take_rows(double tol) {
 void NeckOutputs::sample(const Simulation& sim) {
   Impl& o = *impl_;
   const double t = sim.time();
-  for (size_t i = 0; i < o.tracked.size(); ++i) {
+  const int64_t nt = static_cast<int64_t>(o.tracked.size());
+#pragma omp parallel for schedule(static) if (nt >= 4096)  // each element's own slots
+  for (int64_t i = 0; i < nt; ++i) {
     const Simulation::ElementResult r = sim.element_result(o.tracked[i]);
     if (r.max_principal_strain > o.emax[i]) {
       o.emax[i] = r.max_principal_strain;

@@ -153,8 +153,11 @@ void RunOutputs::sample(const Simulation& sim) {
   const Model& m = sim.model();
   const double t = sim.time();
 
-  // Element maxima are tracked every cycle, so a short peak is not missed between outputs.
-  for (size_t i = 0; i < m.solids.size(); ++i) {
+  // Element maxima are tracked every cycle, so a short peak is not missed between outputs
+  // (each element's own slots: the same on any number of threads).
+  const int64_t ns = static_cast<int64_t>(m.solids.size());
+#pragma omp parallel for schedule(static) if (ns >= 4096)
+  for (int64_t i = 0; i < ns; ++i) {
     const auto r = sim.element_result(static_cast<int32_t>(i));
     if (r.max_principal_strain > o.max_strain[i]) {
       o.max_strain[i] = r.max_principal_strain;

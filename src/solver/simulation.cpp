@@ -54,6 +54,7 @@ struct Simulation::Impl {
   std::vector<double> dx_prev;  // x^{n+1} - x^n of the step just taken
   std::vector<double> v_prev;   // v^{n-1/2} during a cycle, for the external work
   std::vector<double> pm_base;  // per prescribed motion: position when it became active (NaN before)
+  std::vector<double> work_chunks;  // external work per chunk of dofs (stage 2)
 
   std::vector<SolidBatch> batches;
   // The work units of all batches in one list (batch, unit), for a single parallel loop: the
@@ -597,18 +598,30 @@ void Simulation::step() {
   //    update exactly (for a free particle, m (v^{n+1/2} - v^{n-1/2}) = dt_avg F).
   const double g[3] = {s.body_acceleration(0, s.t), s.body_acceleration(1, s.t),
                        s.body_acceleration(2, s.t)};
-  double work = 0.0;
-  for (int k = 0; k < n3; ++k) {
-    if (s.dof_kind[k] == kRigid) {
-      s.dx_prev[k] = 0.0;  // placed by the rigid bodies below
-      continue;
+  //    Summed in fixed chunks of dofs, then the chunks in order: the same sum on any number of
+  //    threads.
+  constexpr int kChunk = 4096;
+  const int nchunks = (n3 + kChunk - 1) / kChunk;
+  s.work_chunks.assign(nchunks, 0.0);
+#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
+  for (int ch = 0; ch < nchunks; ++ch) {
+    double w = 0.0;
+    const int k1 = std::min(n3, (ch + 1) * kChunk);
+    for (int k = ch * kChunk; k < k1; ++k) {
+      if (s.dof_kind[k] == kRigid) {
+        s.dx_prev[k] = 0.0;  // placed by the rigid bodies below
+        continue;
+      }
+      const int i = k / 3;
+      const double fext = -s.mass_phys[i] * g[k % 3];
+      const double f_action = s.dof_kind[k] == kFree ? fext : s.mass[i] * s.a[k] - s.force[k] + fext;
+      w += f_action * dt_avg * 0.5 * (s.v_prev[k] + s.v_half[k]);
+      s.dx_prev[k] = dt * s.v_half[k];
     }
-    const int i = k / 3;
-    const double fext = -s.mass_phys[i] * g[k % 3];
-    const double f_action = s.dof_kind[k] == kFree ? fext : s.mass[i] * s.a[k] - s.force[k] + fext;
-    work += f_action * dt_avg * 0.5 * (s.v_prev[k] + s.v_half[k]);
-    s.dx_prev[k] = dt * s.v_half[k];
+    s.work_chunks[ch] = w;
   }
+  double work = 0.0;
+  for (double w : s.work_chunks) work += w;
   s.external_work += work;
 
   // 3. Positions x^{n+1}.
