@@ -148,21 +148,21 @@ void DiscreteSet::set_rigid_bodies(const RigidSet* rigids) { rigids_ = rigids; }
 
 void DiscreteSet::correct_implicit_damping(const RigidSet& rigids, double dt_avg, const double* v,
                                            const double* v_prev) {
-  for (const CoupledElement& ce : coupled_elems_) {
+  for (const DampingLink& k : links_) {
     double drate = 0.0;
     for (int end = 0; end < 2; ++end) {
-      if (ce.body[end] >= 0) {
-        const Eigen::Vector3d dv = dt_avg * rigids.acceleration(ce.body[end]);
-        const Eigen::Vector3d dw = dt_avg * rigids.angular_acceleration(ce.body[end]);
-        for (int k = 0; k < 3; ++k) drate += ce.g[end][k] * dv[k] + ce.g[end][3 + k] * dw[k];
+      if (k.body[end] >= 0) {
+        const Eigen::Vector3d dv = dt_avg * rigids.acceleration(k.body[end]);
+        const Eigen::Vector3d dw = dt_avg * rigids.angular_acceleration(k.body[end]);
+        for (int q = 0; q < 3; ++q) drate += k.g[end][q] * dv[q] + k.g[end][3 + q] * dw[q];
       } else {
-        const int32_t nd = ce.node[end];
-        for (int k = 0; k < 3; ++k) drate += ce.g[end][k] * (v[3 * nd + k] - v_prev[3 * nd + k]);
+        const int32_t nd = k.node[end];
+        for (int q = 0; q < 3; ++q) drate += k.g[end][q] * (v[3 * nd + q] - v_prev[3 * nd + q]);
       }
     }
-    const double dF = ce.c * drate;  // scaled
-    const int e = ce.e;
-    energy_[e] += 0.5 * dF * ce.dl;  // trapezoid of the last compute() with the applied force
+    const double dF = k.c * drate;  // scaled
+    const int e = k.element;
+    energy_[e] += 0.5 * dF * k.dl;  // trapezoid of the last compute() with the applied force
     if (scale_[e] != 0.0) state_[e].force += dF / scale_[e];
   }
 }
@@ -179,8 +179,7 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
   body_c_.assign(nb, {});
   const bool coupled = !implicit_.empty();
   if (coupled) coupled_c_.assign(static_cast<size_t>(36) * nb * nb, 0.0);
-  node_terms_.clear();
-  coupled_elems_.clear();
+  links_.clear();
   for (int e = 0; e < ne; ++e) {
     const int32_t a = n1_[e], b = n2_[e];
     double d[3], dv[3];
@@ -213,77 +212,53 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
       f[k] = F * n[k];       // tension pulls node 1 towards node 2
       f[3 + k] = -F * n[k];
     }
-    // The coupled damping of the semi-implicit body step: rate = g . V with g = -G_a on end a's
-    // body, +G_b on end b's (G = [n, r x n] about the body's centre).
-    const double ce_all = scale_[e] * r.damping;
-    if (coupled && ce_all > 0.0) {
-      int bod[2];
-      double G[2][6];
+    // Per end: its body (or -1) and J = [n, r x n] about the body's centre.
+    const double ke = scale_[e] * r.stiffness, ce = scale_[e] * r.damping;
+    int bod[2];
+    double J[2][6];
+    for (int end = 0; end < 2; ++end) {
+      const int32_t nd = end == 0 ? a : b;
+      bod[end] = rigids_ ? rigids_->body_of(nd) : -1;
+      if (bod[end] < 0) continue;
+      const Eigen::Vector3d c = rigids_->state(bod[end]).x;
+      const Eigen::Vector3d rn = Eigen::Vector3d(x[3 * nd] - c[0], x[3 * nd + 1] - c[1], x[3 * nd + 2] - c[2])
+                                     .cross(Eigen::Vector3d(n[0], n[1], n[2]));
+      const double j6[6] = {n[0], n[1], n[2], rn[0], rn[1], rn[2]};
+      for (int i = 0; i < 6; ++i) J[end][i] = j6[i];
+    }
+    // The coupled damping of the semi-implicit body step: rate = sum_end g . V, g = -J on end a,
+    // +J on end b (a node end: -+n . v).
+    if (coupled && ce > 0.0 && (bod[0] >= 0 || bod[1] >= 0)) {
+      DampingLink k;
+      k.element = e;
+      k.c = ce;
+      k.dl = l - state_prev_length;
       for (int end = 0; end < 2; ++end) {
-        const int32_t nd = end == 0 ? a : b;
         const double sgn = end == 0 ? -1.0 : 1.0;
-        bod[end] = rigids_ ? rigids_->body_of(nd) : -1;
-        if (bod[end] >= 0) {
-          const Eigen::Vector3d c = rigids_->state(bod[end]).x;
-          const Eigen::Vector3d rn =
-              Eigen::Vector3d(x[3 * nd] - c[0], x[3 * nd + 1] - c[1], x[3 * nd + 2] - c[2])
-                  .cross(Eigen::Vector3d(n[0], n[1], n[2]));
-          const double g6[6] = {n[0], n[1], n[2], rn[0], rn[1], rn[2]};
-          for (int i = 0; i < 6; ++i) G[end][i] = sgn * g6[i];
-        }
-      }
-      if (bod[0] >= 0 || bod[1] >= 0) {
-        CoupledElement ce;
-        ce.e = e;
-        ce.c = ce_all;
-        ce.dl = l - state_prev_length;
-        for (int end = 0; end < 2; ++end) {
-          ce.body[end] = bod[end];
-          ce.node[end] = end == 0 ? a : b;
-          if (bod[end] >= 0)
-            for (int i = 0; i < 6; ++i) ce.g[end][i] = G[end][i];
-          else
-            for (int k = 0; k < 3; ++k) ce.g[end][k] = (end == 0 ? -1.0 : 1.0) * n[k];
-        }
-        coupled_elems_.push_back(ce);
+        k.body[end] = bod[end];
+        k.node[end] = end == 0 ? a : b;
+        for (int i = 0; i < (bod[end] >= 0 ? 6 : 3); ++i) k.g[end][i] = sgn * (bod[end] >= 0 ? J[end][i] : n[i]);
       }
       const size_t ld = static_cast<size_t>(6) * nb;
-      for (int i = 0; i < 2; ++i) {
-        if (bod[i] < 0) continue;
-        for (int j = 0; j < 2; ++j) {
-          if (bod[j] >= 0) {
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+          if (bod[i] >= 0 && bod[j] >= 0)
             for (int p = 0; p < 6; ++p)
               for (int q = 0; q < 6; ++q)
-                coupled_c_[(6 * bod[i] + p) * ld + 6 * bod[j] + q] += ce_all * G[i][p] * G[j][q];
-          } else if (mass[j == 0 ? a : b] > 0.0) {
-            BodyNodeDamping t;
-            t.body = bod[i];
-            t.node = j == 0 ? a : b;
-            const double sj = j == 0 ? -1.0 : 1.0;
-            for (int p = 0; p < 6; ++p) t.cG[p] = ce_all * sj * G[i][p];
-            for (int k = 0; k < 3; ++k) t.n[k] = n[k];
-            node_terms_.push_back(t);
-          }
-        }
-      }
+                coupled_c_[(6 * bod[i] + p) * ld + 6 * bod[j] + q] += ce * k.g[i][p] * k.g[j][q];
+      links_.push_back(k);
     }
     // Sums at the ends: per deformable node, or into the 6 x 6 matrices of the end's rigid body.
     for (int end = 0; end < 2; ++end) {
       const int32_t nd = end == 0 ? a : b;
-      const double ke = scale_[e] * r.stiffness, ce = scale_[e] * r.damping;
-      const int body = rigids_ ? rigids_->body_of(nd) : -1;
-      if (body >= 0) {
-        const Eigen::Vector3d c = rigids_->state(body).x;
-        const Eigen::Vector3d rn = Eigen::Vector3d(x[3 * nd] - c[0], x[3 * nd + 1] - c[1], x[3 * nd + 2] - c[2])
-                                       .cross(Eigen::Vector3d(n[0], n[1], n[2]));
-        const double J[6] = {n[0], n[1], n[2], rn[0], rn[1], rn[2]};
-        auto& K = body_k_[body];
-        auto& C = body_c_[body];
+      if (bod[end] >= 0) {
+        auto& K = body_k_[bod[end]];
+        auto& C = body_c_[bod[end]];
         int q = 0;
         for (int i = 0; i < 6; ++i)
           for (int j = i; j < 6; ++j, ++q) {
-            K[q] += ke * J[i] * J[j];
-            C[q] += ce * J[i] * J[j];
+            K[q] += ke * J[end][i] * J[end][j];
+            C[q] += ce * J[end][i] * J[end][j];
           }
       } else if (mass[nd] > 0.0) {
         sum_k_[nd] += ke;

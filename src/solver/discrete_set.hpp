@@ -35,22 +35,21 @@ class DiscreteSet {
   void set_rigid_bodies(const class RigidSet* rigids);
 
   // Bodies whose damping is integrated semi-implicitly by the rigid-body step (RigidSet::step
-  // with body_damping()): their time step counts the stiffness only, since the damping part is
+  // with coupled_damping()): their time step counts the stiffness only, since the damping part is
   // then stable for any step (docs/theory.md, "Damping on rigid bodies"). [body] 1 = implicit.
   void set_implicit_bodies(std::vector<uint8_t> implicit) { implicit_ = std::move(implicit); }
   // With implicit bodies set: the damping of the last compute() coupling the bodies, for the
-  // semi-implicit rigid-body step. `bodies` is the dense (6 nb) x (6 nb) matrix C (row-major,
-  // body velocities [v; w] about each centre, global axes) with C = sum_e c_e g_e g_e^T, the
-  // element's rate being g_e . V; `node_terms` the elements with one end on a body and the other
-  // on a deformable node (their coupling C_body,node = s c G n^T, BodyNodeDamping).
+  // semi-implicit rigid-body step. coupled_damping() is the dense (6 nb) x (6 nb) matrix C
+  // (row-major, body velocities [v; w] about each centre, global axes) with
+  // C = sum_e c_e g_e g_e^T over the body ends; damping_links() the elements with a body end.
   const std::vector<double>& coupled_damping() const { return coupled_c_; }
+  const std::vector<DampingLink>& damping_links() const { return links_; }
   // After the semi-implicit body step: each damping element's force of the last compute() is
   // raised by its c times the rate change the step gave it (c g . dV: the force the bodies
   // were actually given), and its energy increment of that compute() redone with that force,
   // so that the dampers' internal energy is the work the bodies lost to them. v, v_prev: node
   // velocities of n+1/2 and n-1/2 (for deformable ends).
   void correct_implicit_damping(const class RigidSet& rigids, double dt_avg, const double* v, const double* v_prev);
-  const std::vector<BodyNodeDamping>& body_node_damping() const { return node_terms_; }
 
   // *SECTION_DISCRETE CDL/TDL: for every element whose deflection at t^n+1 (x + dt v) would pass
   // its limit while its ends still separate (tension) or approach (compression), the relative
@@ -79,15 +78,7 @@ class DiscreteSet {
   std::vector<std::array<double, 21>> body_k_, body_c_;  // per body: packed upper 6 x 6
   std::vector<uint8_t> implicit_;                        // [body] damping integrated implicitly
   std::vector<double> coupled_c_;                        // (6 nb)^2, see coupled_damping()
-  std::vector<BodyNodeDamping> node_terms_;
-  struct CoupledElement {
-    int32_t e = -1;
-    double c = 0, dl = 0;        // scaled damping, length change of the last compute()
-    int body[2] = {-1, -1};      // body of each end, -1: a node
-    int32_t node[2] = {-1, -1};
-    double g[2][6] = {};         // rate = sum_end g . V (bodies), or g[0..2] . v (nodes)
-  };
-  std::vector<CoupledElement> coupled_elems_;
+  std::vector<DampingLink> links_;                      // see damping_links()
   std::vector<int> limited_;                 // elements with a deflection limit
   std::vector<double> cdl_, tdl_;            // [e] limits (0: none)
   std::vector<double> force_, energy_, length_, rate_, axial_, activation_;

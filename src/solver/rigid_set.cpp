@@ -339,14 +339,17 @@ double RigidSet::step(const Model& model, const double* f, const double g[3], do
       for (int p = 0; p < 6; ++p)
         for (int q = 0; q < 6; ++q) known[6 * i + p] += Cbb(K[i], p, bj, q) * V[q];
     }
-  for (const auto& tn : *damping->nodes) {
-    const int i = slot[tn.body];
-    if (i < 0) continue;
-    const double* vn = &v[3 * tn.node];
-    const double* vp = &damping->v_prev[3 * tn.node];
-    const double rate = tn.n[0] * (vn[0] - vp[0]) + tn.n[1] * (vn[1] - vp[1]) + tn.n[2] * (vn[2] - vp[2]);
-    for (int p = 0; p < 6; ++p) known[6 * i + p] += tn.cG[p] * rate;
-  }
+  for (const DampingLink& k : *damping->links)
+    for (int end = 0; end < 2; ++end) {  // a body end of K, the other end on a node
+      const int i = k.body[end] >= 0 ? slot[k.body[end]] : -1;
+      const int other = 1 - end;
+      if (i < 0 || k.body[other] >= 0) continue;
+      const double* vn = &v[3 * k.node[other]];
+      const double* vp = &damping->v_prev[3 * k.node[other]];
+      double rate = 0.0;
+      for (int q = 0; q < 3; ++q) rate += k.g[other][q] * (vn[q] - vp[q]);
+      for (int p = 0; p < 6; ++p) known[6 * i + p] += k.c * k.g[end][p] * rate;
+    }
   Eigen::MatrixXd CKK(6 * nk, 6 * nk);
   for (int i = 0; i < nk; ++i)
     for (int j = 0; j < nk; ++j)

@@ -13,13 +13,16 @@
 
 namespace neckdyn {
 
-// A discrete element's damping between a rigid body and a deformable node (semi-implicit body
-// damping, see RigidSet::step): the body's generalized force changes by cG (n . dv_node).
-struct BodyNodeDamping {
-  int body = -1;
-  int32_t node = -1;
-  double cG[6] = {0, 0, 0, 0, 0, 0};  // s_body s_node c G_body, G = [n, r x n]
-  double n[3] = {0, 0, 0};
+// A damping discrete element with at least one end on a rigid body, as the semi-implicit body
+// step sees it (RigidSet::step, DiscreteSet::correct_implicit_damping): its elongation rate is
+// sum over its ends of g . V, V = [v; w] of the end's body about its centre (g = -+[n, r x n]),
+// or g[0..2] . v of the end's node when that end is on no body.
+struct DampingLink {
+  int32_t element = -1;
+  double c = 0, dl = 0;        // damping (force per rate, scaled), length change of the pass
+  int body[2] = {-1, -1};      // body of each end, -1: a node
+  int32_t node[2] = {-1, -1};
+  double g[2][6] = {};
 };
 
 class RigidSet {
@@ -45,11 +48,11 @@ class RigidSet {
   // Returns the external work of the step (body load and prescription reactions).
   // `moments`: extra moments on the bodies (from joints), one per body, or null.
   // Semi-implicit damping input: the coupled damping matrix of the discrete elements on the
-  // bodies (DiscreteSet::coupled_damping, (6 nb)^2), their couplings to deformable nodes, and
-  // the nodes' velocities of the previous half step (v holds the new ones).
+  // bodies (DiscreteSet::coupled_damping, (6 nb)^2), the elements themselves (for their ends on
+  // deformable nodes), and the nodes' velocities of the previous half step (v holds the new ones).
   struct ImplicitDamping {
     const std::vector<double>* bodies = nullptr;
-    const std::vector<BodyNodeDamping>* nodes = nullptr;
+    const std::vector<DampingLink>* links = nullptr;
     const double* v_prev = nullptr;
   };
   // `damping`: null for the plain explicit step. Else the damping of the bodies free of

@@ -633,7 +633,7 @@ void Simulation::step() {
     RigidSet::ImplicitDamping damp;
     if (implicit) {
       damp.bodies = &s.discretes->coupled_damping();
-      damp.nodes = &s.discretes->body_node_damping();
+      damp.links = &s.discretes->damping_links();
       damp.v_prev = s.v_prev.data();
     }
     s.external_work += s.rigids->step(s.model, s.force.data(), g, s.t, dt, dt_avg, s.x.data(), s.v_half.data(),
