@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "run_folder.hpp"
 #include "neckdyn/output/run.hpp"
 
 namespace fs = std::filesystem;
@@ -221,17 +222,7 @@ std::vector<std::vector<std::vector<double>>> by_time(const Csv& c) {
   EXPECT_LE(std::fabs((ascii) - (exact)), 0.5001 * std::pow(10.0, 1 - (digits)) * std::fabs(exact) + 1e-300) \
       << #ascii " = " << (ascii) << " vs " << (exact)
 
-fs::path run(const fs::path& deck, const std::string& name) {
-  const fs::path out = fs::temp_directory_path() / ("neckdyn_lsdyna_ascii_" + name);
-  fs::remove_all(out);
-  neckdyn::RunConfig cfg;
-  cfg.deck = deck.string();
-  cfg.out_dir = out.string();
-  cfg.threads = 1;
-  cfg.quiet = true;
-  EXPECT_EQ(neckdyn::run_deck_command(cfg), 0) << deck;
-  return out;
-}
+fs::path run(const fs::path& deck, const std::string& name) { return ver::run_into_temp(deck, "neckdyn_lsdyna_ascii_" + name); }
 
 }  // namespace
 

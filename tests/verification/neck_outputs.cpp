@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "run_folder.hpp"
 #include "neckdyn/deck/reader.hpp"
 #include "neckdyn/output/run.hpp"
 
@@ -46,17 +47,7 @@ Csv read_csv(const fs::path& p) {
   return c;
 }
 
-fs::path run(const fs::path& deck, const std::string& name) {
-  const fs::path out = fs::temp_directory_path() / ("neckdyn_neck_" + name);
-  fs::remove_all(out);
-  neckdyn::RunConfig cfg;
-  cfg.deck = deck.string();
-  cfg.out_dir = out.string();
-  cfg.threads = 1;
-  cfg.quiet = true;
-  EXPECT_EQ(neckdyn::run_deck_command(cfg), 0) << deck;
-  return out;
-}
+fs::path run(const fs::path& deck, const std::string& name) { return ver::run_into_temp(deck, "neckdyn_neck_" + name); }
 
 const char* kKinHeader =
     "time_ms,head_rot_y_deg,t1_rot_y_deg,head_rot_rel_t1_deg,head_x_rel_t1_mm,head_y_rel_t1_mm,"
