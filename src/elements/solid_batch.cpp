@@ -16,6 +16,10 @@
 #include <string>
 #include <type_traits>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 #include "neckdyn/materials/tensor.hpp"
 
 namespace neckdyn {
@@ -219,6 +223,7 @@ inline LaneV lv_load(const double* p) {
 }
 inline void lv_store(double* p, LaneV a) { std::memcpy(p, &a, sizeof a); }
 inline LaneV lv_make(double a, double b, double c, double d) { return LaneV{a, b, c, d}; }
+
 inline LaneV lv_set(double a) { return LaneV{a, a, a, a}; }
 inline LaneV lv_sqrt(LaneV a) {
   LaneV r = a;
@@ -229,38 +234,107 @@ inline LaneV lv_sel(LaneM m, LaneV a, LaneV b) { return m ? a : b; }
 // a finite (not NaN or inf): a * 0 is 0
 inline LaneM lv_finite(LaneV a) { return a * 0.0 == lv_set(0.0); }
 
-// 4x4 transpose: row i of (r0..r3) becomes lane i of (c0..c3).
-inline void lv_transpose(LaneV r0, LaneV r1, LaneV r2, LaneV r3, LaneV& c0, LaneV& c1, LaneV& c2,
-                         LaneV& c3) {
-  const LaneV t0 = __builtin_shuffle(r0, r1, LaneM{0, 4, 2, 6});
-  const LaneV t1 = __builtin_shuffle(r0, r1, LaneM{1, 5, 3, 7});
-  const LaneV t2 = __builtin_shuffle(r2, r3, LaneM{0, 4, 2, 6});
-  const LaneV t3 = __builtin_shuffle(r2, r3, LaneM{1, 5, 3, 7});
-  c0 = __builtin_shuffle(t0, t2, LaneM{0, 1, 4, 5});
-  c1 = __builtin_shuffle(t1, t3, LaneM{0, 1, 4, 5});
-  c2 = __builtin_shuffle(t0, t2, LaneM{2, 3, 6, 7});
-  c3 = __builtin_shuffle(t1, t3, LaneM{2, 3, 6, 7});
+// h_alpha . y for the four base vectors of kHourglassBase, from pair sums and differences
+// (16 adds instead of 28 multiply-adds per component). y0 = 0: y holds positions (velocities)
+// relative to node 1, so only y[1..7] are read.
+inline void lv_hourglass_modes(const LaneV y[8][3], LaneV hy[4][3]) {
+  for (int d = 0; d < 3; ++d) {
+    const LaneV y1 = y[1][d];
+    const LaneV p2 = y[2][d] - y[3][d], s2 = y[2][d] + y[3][d];
+    const LaneV p3 = y[4][d] - y[5][d], s3 = y[4][d] + y[5][d];
+    const LaneV p4 = y[6][d] - y[7][d], s4 = y[6][d] + y[7][d];
+    const LaneV a = p2 - y1, b = p3 + p4, c = p4 - p3;  // a = p1 + p2 with p1 = -y1
+    hy[0][d] = (y1 + s4) - (s2 + s3);
+    hy[1][d] = c - (y1 + p2);
+    hy[2][d] = a + b;
+    hy[3][d] = b - a;
+  }
 }
-// out[k] lane i = p[i][k] for k < m (m >= 4): rows of m contiguous doubles into lanes.
+
+// g_a = sum_alpha h_alpha,a q_alpha for the eight nodes (the transpose of lv_hourglass_modes).
+inline void lv_hourglass_nodal(const LaneV q[4][3], LaneV g[8][3]) {
+  for (int d = 0; d < 3; ++d) {
+    const LaneV t1 = q[0][d] + q[1][d], t2 = q[0][d] - q[1][d];
+    const LaneV t3 = q[2][d] - q[3][d], t4 = q[2][d] + q[3][d];
+    g[0][d] = t1 + t3;
+    g[1][d] = t2 - t3;
+    g[2][d] = t3 - t1;
+    g[3][d] = (LaneV{} - t2) - t3;
+    g[4][d] = t4 - t1;
+    g[5][d] = (LaneV{} - t2) - t4;
+    g[6][d] = t1 + t4;
+    g[7][d] = t2 - t4;
+  }
+}
+
+// Rows <-> lanes: out[k] lane i = p[i][k]. Done two columns at a time from 128-bit halves
+// (load, insert into the upper half, unpack), which avoids the lane-crossing permutes of a 4 x 4
+// register transpose (8 micro-ops each on Zen 1). Pure data movement: no number changes.
+#if defined(__AVX__)
 inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, LaneV* out) {
-  for (int g = 0; g < m; g += 4) {
-    const int o = std::min(g, m - 4);
-    lv_transpose(lv_load(p[0] + o), lv_load(p[1] + o), lv_load(p[2] + o), lv_load(p[3] + o),
-                 out[o], out[o + 1], out[o + 2], out[o + 3]);
+  int k = 0;
+  for (; k + 2 <= m; k += 2) {
+    const __m256d t0 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[0] + k)),
+                                            _mm_loadu_pd(p[2] + k), 1);
+    const __m256d t1 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[1] + k)),
+                                            _mm_loadu_pd(p[3] + k), 1);
+    out[k] = (LaneV)_mm256_unpacklo_pd(t0, t1);
+    out[k + 1] = (LaneV)_mm256_unpackhi_pd(t0, t1);
   }
+  if (k < m) out[k] = lv_make(p[0][k], p[1][k], p[2][k], p[3][k]);
 }
-// p[i][k] = in[k] lane i for k < m (m >= 4).
 inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
-  for (int g = 0; g < m; g += 4) {
-    const int o = std::min(g, m - 4);
-    LaneV r0, r1, r2, r3;
-    lv_transpose(in[o], in[o + 1], in[o + 2], in[o + 3], r0, r1, r2, r3);
-    lv_store(p[0] + o, r0);
-    lv_store(p[1] + o, r1);
-    lv_store(p[2] + o, r2);
-    lv_store(p[3] + o, r3);
+  int k = 0;
+  for (; k + 2 <= m; k += 2) {
+    const __m256d lo = _mm256_unpacklo_pd((__m256d)in[k], (__m256d)in[k + 1]);
+    const __m256d hi = _mm256_unpackhi_pd((__m256d)in[k], (__m256d)in[k + 1]);
+    _mm_storeu_pd(p[0] + k, _mm256_castpd256_pd128(lo));
+    _mm_storeu_pd(p[2] + k, _mm256_extractf128_pd(lo, 1));
+    _mm_storeu_pd(p[1] + k, _mm256_castpd256_pd128(hi));
+    _mm_storeu_pd(p[3] + k, _mm256_extractf128_pd(hi, 1));
   }
+  if (k < m)
+    for (int i = 0; i < kLaneW; ++i) p[i][k] = in[k][i];
 }
+// (x, y, z) of nodes n0..n3 (offsets of x) into three lane vectors
+inline void lv_gather3(const double* x, size_t n0, size_t n1, size_t n2, size_t n3, LaneV out[3]) {
+  const double* const p[kLaneW] = {x + n0, x + n1, x + n2, x + n3};
+  lv_rows_to_lanes(p, 3, out);
+}
+#else
+inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, LaneV* out) {
+  for (int k = 0; k < m; ++k) out[k] = lv_make(p[0][k], p[1][k], p[2][k], p[3][k]);
+}
+inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
+  for (int k = 0; k < m; ++k)
+    for (int i = 0; i < kLaneW; ++i) p[i][k] = in[k][i];
+}
+inline void lv_gather3(const double* x, size_t n0, size_t n1, size_t n2, size_t n3, LaneV out[3]) {
+  for (int d = 0; d < 3; ++d) out[d] = lv_make(x[n0 + d], x[n1 + d], x[n2 + d], x[n3 + d]);
+}
+#endif
+
+// Cube root of a > 0 on the lanes: exp(log(a) / 3) with glibc's libmvec (the same vector
+// functions the Ogden kernel uses), then one Newton step y -= (y - a / y^2) / 3, which brings
+// the few-ulp error of the exp-log form back to about 1 ulp. Scalar std::cbrt without libmvec.
+#if defined(__AVX2__) && defined(__GLIBC__) && !defined(NECKDYN_NO_LIBMVEC)
+}  // namespace
+extern "C" {
+__m256d _ZGVdN4v_log(__m256d);
+__m256d _ZGVdN4v_exp(__m256d);
+}
+namespace {
+inline LaneV lv_cbrt(LaneV a) {
+  const LaneV y = (LaneV)_ZGVdN4v_exp((__m256d)((LaneV)_ZGVdN4v_log((__m256d)a) * (1.0 / 3.0)));
+  return y - (y - a / (y * y)) * (1.0 / 3.0);
+}
+#else
+inline LaneV lv_cbrt(LaneV a) {
+  LaneV r = a;
+  for (int i = 0; i < kLaneW; ++i) r[i] = std::cbrt(a[i]);
+  return r;
+}
+#endif
 
 inline void prefetch_lines(const void* p, size_t bytes) {
   const char* c = static_cast<const char*>(p);
@@ -399,6 +473,7 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
   strain_.assign(ne, 0.0);
   dt_.assign(ne, 0.0);
   fail_.assign(ne, 0);
+  unit_result_.assign(static_cast<size_t>((ne + kOgdenLanes - 1) / kOgdenLanes), SolidPassResult{});
   sigma_.assign(ne, Sym6{});
 }
 
@@ -508,44 +583,41 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     // rigid translation, no cancellation of large coordinates
     const size_t n0 = 3 * static_cast<size_t>(cn[0][0]), n1 = 3 * static_cast<size_t>(cn[1][0]),
                  n2 = 3 * static_cast<size_t>(cn[2][0]), n3 = 3 * static_cast<size_t>(cn[3][0]);
-    V F[9], L[9], hy[4][3];
-    for (int al = 0; al < 4; ++al)
-      for (int d = 0; d < 3; ++d) hy[al][d] = zero;
+    V F[9], L[9], hy[4][3], yr[8][3];
+    for (int d = 0; d < 3; ++d) yr[0][d] = zero;
     {
-      const V y1[3] = {lv_make(x[n0], x[n1], x[n2], x[n3]),
-                       lv_make(x[n0 + 1], x[n1 + 1], x[n2 + 1], x[n3 + 1]),
-                       lv_make(x[n0 + 2], x[n1 + 2], x[n2 + 2], x[n3 + 2])};
+      V y1[3];
+      lv_gather3(x, n0, n1, n2, n3, y1);
       for (int c = 0; c < 9; ++c) F[c] = zero;
       for (int a = 1; a < 8; ++a) {
         const size_t m0 = 3 * static_cast<size_t>(cn[0][a]), m1 = 3 * static_cast<size_t>(cn[1][a]),
                      m2 = 3 * static_cast<size_t>(cn[2][a]), m3 = 3 * static_cast<size_t>(cn[3][a]);
         V ya[3];
-        for (int d = 0; d < 3; ++d)
-          ya[d] = lv_make(x[m0 + d], x[m1 + d], x[m2 + d], x[m3 + d]) - y1[d];
+        lv_gather3(x, m0, m1, m2, m3, ya);
+        for (int d = 0; d < 3; ++d) ya[d] -= y1[d];
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) F[3 * i + j] += ya[i] * B[3 * a + j];
         if (hg_stiff)
-          for (int al = 0; al < 4; ++al)
-            for (int d = 0; d < 3; ++d) hy[al][d] += kHourglassBase[al][a] * ya[d];
+          for (int d = 0; d < 3; ++d) yr[a][d] = ya[d];
       }
+      if (hg_stiff) lv_hourglass_modes(yr, hy);
     }
     {
-      const V y1[3] = {lv_make(v[n0], v[n1], v[n2], v[n3]),
-                       lv_make(v[n0 + 1], v[n1 + 1], v[n2 + 1], v[n3 + 1]),
-                       lv_make(v[n0 + 2], v[n1 + 2], v[n2 + 2], v[n3 + 2])};
+      V y1[3];
+      lv_gather3(v, n0, n1, n2, n3, y1);
       for (int c = 0; c < 9; ++c) L[c] = zero;
       for (int a = 1; a < 8; ++a) {
         const size_t m0 = 3 * static_cast<size_t>(cn[0][a]), m1 = 3 * static_cast<size_t>(cn[1][a]),
                      m2 = 3 * static_cast<size_t>(cn[2][a]), m3 = 3 * static_cast<size_t>(cn[3][a]);
         V ya[3];
-        for (int d = 0; d < 3; ++d)
-          ya[d] = lv_make(v[m0 + d], v[m1 + d], v[m2 + d], v[m3 + d]) - y1[d];
+        lv_gather3(v, m0, m1, m2, m3, ya);
+        for (int d = 0; d < 3; ++d) ya[d] -= y1[d];
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) L[3 * i + j] += ya[i] * B[3 * a + j];
         if (!hg_stiff)
-          for (int al = 0; al < 4; ++al)
-            for (int d = 0; d < 3; ++d) hy[al][d] += kHourglassBase[al][a] * ya[d];
+          for (int d = 0; d < 3; ++d) yr[a][d] = ya[d];
       }
+      if (!hg_stiff) lv_hourglass_modes(yr, hy);
     }
     // hourglass amplitudes q_alpha = sum_a gamma_alpha,a y_a with gamma_alpha,a = h_alpha,a -
     // (h_alpha . X) . B_a: q_alpha = h_alpha . y - (grad y) (h_alpha . X), grad y = F
@@ -619,9 +691,17 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     lv_store(Cik[5] + h, c20 * inv_det);
   }
 
-  // bulk-viscosity length cbrt(J V0), only in compression (lane by lane: the same function of
-  // the lane's own numbers in every lane)
-  for (int l = 0; l < NL; ++l) lbv[l] = edk[l] < 0 ? std::cbrt(Jk[l] * V0_[el[l]]) : 0.0;
+  // bulk-viscosity length cbrt(J V0), used only in compression (each lane's value is a
+  // function of that lane's numbers alone: the vector cube root is lane-wise)
+  for (int h = 0; h < NL; h += W) {
+    const V V0 = lv_make(V0_[el[h]], V0_[el[h + 1]], V0_[el[h + 2]], V0_[el[h + 3]]);
+    const V ed = lv_load(edk + h);
+    if (((ed < zero)[0] | (ed < zero)[1] | (ed < zero)[2] | (ed < zero)[3]) == 0) {
+      lv_store(lbv + h, zero);
+      continue;
+    }
+    lv_store(lbv + h, lv_sel(ed < zero, lv_cbrt(lv_load(Jk + h) * V0), zero));
+  }
 
   // ---- material: isochoric Ogden on all lanes ----
   ogden_isochoric_lanes(mat_, lanes);
@@ -750,14 +830,14 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
           for (int d = 0; d < 3; ++d) Q[3 * d + j] -= qc[al][d] * hxj;
         }
     }
-    V G0[6];
+    V G0[6], g[8][3];
     for (int c = 0; c < 6; ++c) G0[c] = zero;
+    if (hg_on) lv_hourglass_nodal(qc, g);
     for (int a = 0; a < 8; ++a) {
       const V b0 = Bk[h / W][3 * a], b1 = Bk[h / W][3 * a + 1], b2 = Bk[h / W][3 * a + 2];
       for (int d = 0; d < 3; ++d) {
         V f = zero - (Q[3 * d] * b0 + Q[3 * d + 1] * b1 + Q[3 * d + 2] * b2);
-        if (hg_on)
-          for (int al = 0; al < 4; ++al) f -= kHourglassBase[al][a] * qc[al][d];
+        if (hg_on) f -= g[a][d];
         fa[3 * a + d] = f;
       }
       G0[0] += b0 * b0;
@@ -947,7 +1027,7 @@ double SolidBatch::bytes_per_element() const {
   const double total = b(element_) + b(conn_) + b(V0_) + b(B0_) + b(w_) + b(Bc_) + b(hX_) +
                        b(hgk_) + b(prony_h_) + b(S_prev_) + b(E_prev_) + b(Sm_prev_) +
                        b(Em_prev_) + b(force_) + b(eint_) + b(ehg_) + b(strain_) + b(dt_) +
-                       b(point_ratio_) + b(dt_scale_) + b(fail_) + b(sigma_);
+                       b(point_ratio_) + b(dt_scale_) + b(fail_) + b(sigma_) + b(unit_result_);
   return total / ne;
 }
 
@@ -960,21 +1040,11 @@ void SolidBatch::compute_unit(const double* x, const double* v, double dt, int u
     compute_hex1_block(x, v, dt, u);
   else
     compute_selective_block(x, v, dt, u);
-}
-
-SolidPassResult SolidBatch::compute(const double* x, const double* v, double dt) {
-  begin_pass(dt);
-  const int nu = work_units();
-#pragma omp parallel for schedule(static) if (size() >= kParallelElements)
-  for (int u = 0; u < nu; ++u) compute_unit(x, v, dt, u);
-  return end_pass();
-}
-
-SolidPassResult SolidBatch::end_pass() {
-  const int ne = size();
-  // serial reductions: deterministic for any thread count
+  // The unit's share of the pass reductions (end_pass combines the units in order, so the
+  // result is that of one loop over the elements, on any number of threads).
   SolidPassResult r;
-  for (int e = 0; e < ne; ++e) {
+  const int e1 = std::min(size(), (u + 1) * kOgdenLanes);
+  for (int e = u * kOgdenLanes; e < e1; ++e) {
     if (fail_[e] != 0) {
       if (r.failed < 0) {
         r.failed = e;
@@ -988,6 +1058,31 @@ SolidPassResult SolidBatch::end_pass() {
     if (dte < r.dt_min) {
       r.dt_min = dte;
       r.dt_elem = e;
+    }
+  }
+  unit_result_[u] = r;
+}
+
+SolidPassResult SolidBatch::compute(const double* x, const double* v, double dt) {
+  begin_pass(dt);
+  const int nu = work_units();
+#pragma omp parallel for schedule(static) if (size() >= kParallelElements)
+  for (int u = 0; u < nu; ++u) compute_unit(x, v, dt, u);
+  return end_pass();
+}
+
+SolidPassResult SolidBatch::end_pass() {
+  // serial combination of the units' results in unit order: the first failed element and the
+  // first element with the smallest step, as one loop over the elements would find them
+  SolidPassResult r;
+  for (const SolidPassResult& q : unit_result_) {
+    if (q.failed >= 0 && r.failed < 0) {
+      r.failed = q.failed;
+      r.failed_nan = q.failed_nan;
+    }
+    if (q.dt_min < r.dt_min) {
+      r.dt_min = q.dt_min;
+      r.dt_elem = q.dt_elem;
     }
   }
   return r;

@@ -125,6 +125,7 @@ class SolidBatch {
   std::vector<Sym6> sigma_;        // [e] Cauchy stress (volume average)
 
   PronyFactors prony_f_{};         // Prony factors of the current pass (begin_pass)
+  std::vector<SolidPassResult> unit_result_;  // [unit] its part of the pass reductions
 
   void compute_hex1_block(const double* x, const double* v, double dt, int blk);
   void compute_selective_block(const double* x, const double* v, double dt, int blk);
