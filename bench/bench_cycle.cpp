@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <string>
@@ -23,7 +24,12 @@
 
 namespace {
 
-constexpr int kN = 40;              // elements per edge
+// elements per edge: 40, or NECKDYN_BENCH_N (e.g. 8 for a block that stays in the caches)
+const int kN = [] {
+  const char* e = std::getenv("NECKDYN_BENCH_N");
+  const int n = e ? std::atoi(e) : 40;
+  return n >= 2 && n <= 200 ? n : 40;
+}();
 constexpr double kEdge = 0.04;      // m (1 mm elements)
 constexpr double kVelocity = 0.2;   // m/s, amplitude of the initial velocity field
 constexpr int kWarmupSteps = 5;     // untimed steps before timing (state no longer trivial)
