@@ -158,7 +158,7 @@ void RunOutputs::sample(const Simulation& sim) {
   const int64_t ns = static_cast<int64_t>(m.solids.size());
 #pragma omp parallel for schedule(static) if (ns >= 4096)
   for (int64_t i = 0; i < ns; ++i) {
-    const auto r = sim.element_result(static_cast<int32_t>(i));
+    const auto r = sim.element_peak(static_cast<int32_t>(i));
     if (r.max_principal_strain > o.max_strain[i]) {
       o.max_strain[i] = r.max_principal_strain;
       o.t_max_strain[i] = t;

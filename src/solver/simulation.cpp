@@ -693,6 +693,13 @@ Simulation::ElementResult Simulation::element_result(int32_t solid) const {
   return r;
 }
 
+Simulation::ElementPeak Simulation::element_peak(int32_t solid) const {
+  const auto [b, e] = impl_->solid_loc[solid];
+  if (b < 0) return {};
+  const SolidBatch& B = impl_->batches[b];
+  return {B.max_principal_log_strain(e), B.internal_energy(e) / B.reference_volume(e)};
+}
+
 Simulation::DiscreteResult Simulation::discrete_result(int32_t i) const {
   const DiscreteSet& d = *impl_->discretes;
   return {d.length(i), d.rate(i), d.force(i), d.activation(i), d.energy(i)};

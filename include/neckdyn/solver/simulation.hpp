@@ -75,6 +75,13 @@ class Simulation {
     double volume0 = 0;
   };
   ElementResult element_result(int32_t solid) const;
+  // The two numbers the outputs track every cycle (the same as element_result's), without the
+  // stress: for loops over all solids each cycle. solid must be a valid Model::solids index.
+  struct ElementPeak {
+    double max_principal_strain = 0;
+    double energy_density = 0;
+  };
+  ElementPeak element_peak(int32_t solid) const;
 
   // Discrete elements, by Model::discretes index.
   struct DiscreteResult {
