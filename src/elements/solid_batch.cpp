@@ -474,7 +474,8 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
   dt_.assign(ne, 0.0);
   fail_.assign(ne, 0);
   unit_result_.assign(static_cast<size_t>((ne + kOgdenLanes - 1) / kOgdenLanes), SolidPassResult{});
-  sigma_.assign(ne, Sym6{});
+  // One-point hexa: the Cauchy stress is formed when asked for (cauchy_stress), not each cycle.
+  sigma_.assign(form_ == SolidFormulation::Hex1Point ? 0 : ne, Sym6{});
 }
 
 double SolidBatch::node_mass(int e) const { return mat_.rho * V0_[e] / npe_; }
@@ -484,7 +485,41 @@ void SolidBatch::set_mass_scale(int e, double factor) {
   dt_scale_[e] = std::sqrt(factor);
 }
 
-Sym6 SolidBatch::cauchy_stress(int e) const { return sigma_[e]; }
+Sym6 SolidBatch::cauchy_stress(int e, const double* x) const {
+  if (form_ != SolidFormulation::Hex1Point) return sigma_[e];
+  if (fail_[e] != 0) return Sym6{};  // no valid F (the pass reported the element)
+  // F as the kernel forms it (positions relative to node 1, the same order of operations),
+  // then sigma = P F^T / J with P = F S, S the PK2 of the last pass.
+  const int32_t* cn = nodes(e);
+  const double* B = &Bc_[static_cast<size_t>(e) * 24];
+  const double* y1 = x + 3 * static_cast<size_t>(cn[0]);
+  double F[9] = {};
+  for (int a = 1; a < 8; ++a) {
+    const double* xa = x + 3 * static_cast<size_t>(cn[a]);
+    const double ya[3] = {xa[0] - y1[0], xa[1] - y1[1], xa[2] - y1[2]};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) F[3 * i + j] += ya[i] * B[3 * a + j];
+  }
+  const double cof0 = F[4] * F[8] - F[5] * F[7];
+  const double cof1 = F[5] * F[6] - F[3] * F[8];
+  const double cof2 = F[3] * F[7] - F[4] * F[6];
+  const double J = F[0] * cof0 + F[1] * cof1 + F[2] * cof2;
+  if (!(J > 0.0) || !std::isfinite(J)) return Sym6{};
+  const Sym6& Sm = S_prev_[e];
+  double P[9];
+  for (int i = 0; i < 3; ++i) {
+    const double f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
+    P[3 * i] = f0 * Sm[0] + f1 * Sm[3] + f2 * Sm[5];
+    P[3 * i + 1] = f0 * Sm[3] + f1 * Sm[1] + f2 * Sm[4];
+    P[3 * i + 2] = f0 * Sm[5] + f1 * Sm[4] + f2 * Sm[2];
+  }
+  const double iJ = 1.0 / J;
+  double T[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      T[3 * i + j] = (P[3 * i] * F[3 * j] + P[3 * i + 1] * F[3 * j + 1] + P[3 * i + 2] * F[3 * j + 2]) * iJ;
+  return {T[0], T[4], T[8], 0.5 * (T[1] + T[3]), 0.5 * (T[5] + T[7]), 0.5 * (T[6] + T[2])};
+}
 
 // ==== stable steps at rest =================================================================
 
@@ -563,7 +598,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   // results, [lane][component] (the element's own layout), written back lane by lane
   alignas(64) double fo[NL][24];     // nodal forces [a][i]
   alignas(64) double hno[NL][36];    // advanced Prony history [k][c]
-  alignas(64) double Eo[NL][6], Smo[NL][6], sigo[NL][6];
+  alignas(64) double Eo[NL][6], Smo[NL][6];
   alignas(64) double worko[NL], ehgo[NL], dto[NL], fino[NL];
   bool direct_half[NL / W];
 
@@ -766,7 +801,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       for (int i = 0; i < W; ++i) direct = direct && good[i] != 0;
     }
     direct_half[h / W] = direct;
-    double *rF[W], *rH[W], *rE[W], *rS[W], *rSig[W];
+    double *rF[W], *rH[W], *rE[W], *rS[W];
     for (int i = 0; i < W; ++i) {
       if (direct) {
         const size_t e = static_cast<size_t>(e0 + h + i);
@@ -774,13 +809,11 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
         rH[i] = np > 0 ? &prony_h_[e * 6 * np] : nullptr;
         rE[i] = E_prev_[e].data();
         rS[i] = S_prev_[e].data();
-        rSig[i] = sigma_[e].data();
       } else {
         rF[i] = fo[h + i];
         rH[i] = hno[h + i];
         rE[i] = Eo[h + i];
         rS[i] = Smo[h + i];
-        rSig[i] = sigo[h + i];
       }
     }
     if (np > 0) lv_lanes_to_rows(hv, 6 * np, rH);
@@ -848,18 +881,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       G0[5] += b2 * b0;
     }
     lv_lanes_to_rows(fa, 24, rF);
-    // Cauchy stress F S F^T / J = P F^T / J (symmetric part)
-    {
-      const V iJ = one / J;
-      V T[9];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          T[3 * i + j] = (P[3 * i] * F[3 * j] + P[3 * i + 1] * F[3 * j + 1] +
-                          P[3 * i + 2] * F[3 * j + 2]) * iJ;
-      const V sg[6] = {T[0], T[4], T[8], 0.5 * (T[1] + T[3]), 0.5 * (T[5] + T[7]),
-                       0.5 * (T[6] + T[2])};
-      lv_lanes_to_rows(sg, 6, rSig);
-    }
+    // (the Cauchy stress is formed from S and F on request: cauchy_stress)
     // stable step: l_e = 1/sqrt(2 C^-1 : G0), dt = l_e / (Qb + sqrt(Qb^2 + c^2))
     {
       V Ci[6];
@@ -906,7 +928,6 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       continue;
     }
     std::memcpy(S_prev_[e].data(), Smo[l], sizeof Smo[l]);
-    std::memcpy(sigma_[e].data(), sigo[l], sizeof sigo[l]);
     eint_[e] += worko[l];
     ehg_[e] = ehgo[l];
     strain_[e] = lanes.log_lambda_max[l];

@@ -686,7 +686,7 @@ Simulation::ElementResult Simulation::element_result(int32_t solid) const {
   ElementResult r;
   if (b < 0) return r;  // an element of a rigid body: no stress, strain or energy
   const SolidBatch& B = impl_->batches[b];
-  r.stress = B.cauchy_stress(e);
+  r.stress = B.cauchy_stress(e, impl_->x.data());
   r.max_principal_strain = B.max_principal_log_strain(e);
   r.volume0 = B.reference_volume(e);
   r.energy_density = B.internal_energy(e) / r.volume0;

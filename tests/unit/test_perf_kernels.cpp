@@ -189,10 +189,10 @@ TEST(Hex1Blocks, BlockPositionDoesNotChangeResults) {
                        p.K * (J - 1) * Matrix3d::Identity();
   const Sym6 ref = mat_to_sym(sig);
   for (int e = 0; e < ne; ++e) {
-    const Sym6 s = b.cauchy_stress(e);
+    const Sym6 s = b.cauchy_stress(e, x.data());
     for (int c = 0; c < 6; ++c) {
       EXPECT_NEAR(s[c], ref[c], 1e-10 * norm6(ref)) << "e " << e;
-      EXPECT_EQ(s[c], b.cauchy_stress(0)[c]) << "e " << e;
+      EXPECT_EQ(s[c], b.cauchy_stress(0, x.data())[c]) << "e " << e;
     }
     for (int k = 0; k < 24; ++k) EXPECT_EQ(b.forces()[24 * e + k], b.forces()[k]) << "e " << e;
     EXPECT_EQ(b.hourglass_energy(e), b.hourglass_energy(0));
@@ -256,7 +256,7 @@ TEST(Hex1Blocks, OneAndTwoThreadsBitwiseIdenticalAboveParallelThreshold) {
     dt[t] = r.dt_min;
     f[t].assign(b.forces(), b.forces() + 24 * b.size());
     for (int e = 0; e < b.size(); ++e)
-      for (double s : b.cauchy_stress(e)) sig[t].push_back(s);
+      for (double s : b.cauchy_stress(e, x.data())) sig[t].push_back(s);
   }
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_EQ(std::memcmp(f[0].data(), f[1].data(), f[0].size() * sizeof(double)), 0);

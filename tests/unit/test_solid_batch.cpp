@@ -383,7 +383,7 @@ TEST(SolidBatch, PatchTestAffineDeformation) {
       // Stress: the same material-point functions at the same F = A; only the element's
       // gradient arithmetic (sums of ~10 terms of size 1) differs -> 1e-10 relative is ample.
       for (int e = 0; e < b.size(); ++e) {
-        const Sym6 s = b.cauchy_stress(e);
+        const Sym6 s = b.cauchy_stress(e, x.data());
         for (int k = 0; k < 6; ++k)
           EXPECT_NEAR(s[k], sig_ref[k], 1e-10 * max_abs6(sig_ref)) << fc.name << " e" << e;
         EXPECT_NEAR(b.hourglass_energy(e), 0.0, 1e-20) << fc.name;
@@ -737,7 +737,7 @@ TEST(SolidBatch, BulkViscosityUnderUniformCompressionRate) {
     const double Qb = q2 * c + q1 * le * std::abs(edot);
     const double dt = le / (Qb + std::sqrt(Qb * Qb + c * c));
     for (int e = 0; e < b.size(); ++e) {
-      const Sym6 s = b.cauchy_stress(e);
+      const Sym6 s = b.cauchy_stress(e, m.X.data());
       // Only rounding in F = I (exact nodes) and in q: 1e-12 relative.
       for (int k = 0; k < 3; ++k) EXPECT_NEAR(s[k], -q, 1e-12 * q) << fc.name;
       for (int k = 3; k < 6; ++k) EXPECT_NEAR(s[k], 0.0, 1e-12 * q) << fc.name;

@@ -94,7 +94,9 @@ class SolidBatch {
   double internal_energy(int e) const { return eint_[e]; }    // total internal work (J)
   double hourglass_energy(int e) const { return ehg_[e]; }
   double max_principal_log_strain(int e) const { return strain_[e]; }  // current
-  Sym6 cauchy_stress(int e) const;  // volume average, current
+  // Cauchy stress (volume average) of the last compute(); x must be the positions that pass
+  // used (the one-point hexa forms it from them and its PK2; zero for a failed element).
+  Sym6 cauchy_stress(int e, const double* x) const;
 
  private:
   SolidFormulation form_;
@@ -122,7 +124,7 @@ class SolidBatch {
   std::vector<double> point_ratio_; // [e] max point / mean sum_a |B0_a|^2 (selective forms only)
   std::vector<double> dt_scale_;   // [e] sqrt(mass-scaling factor); empty: no scaling
   std::vector<uint8_t> fail_;      // [e] 0 ok, 1 J <= 0, 2 non-finite
-  std::vector<Sym6> sigma_;        // [e] Cauchy stress (volume average)
+  std::vector<Sym6> sigma_;        // [e] Cauchy stress (volume average; selective forms only)
 
   PronyFactors prony_f_{};         // Prony factors of the current pass (begin_pass)
   std::vector<SolidPassResult> unit_result_;  // [unit] its part of the pass reductions
