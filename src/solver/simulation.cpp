@@ -558,13 +558,15 @@ void Simulation::step() {
   const double t_new = s.t + dt;
   const int n3 = 3 * s.nn;
 
-  s.v_prev = s.v_half;
-  // 1. Velocities v^{n+1/2}: free dofs from a^n; SPC dofs held; prescribed dofs from their
-  //    curves (LS-DYNA BIRTH/DEATH: active for BIRTH <= t <= DEATH, free otherwise).
+  // 1. Velocities v^{n+1/2} (v^{n-1/2} kept in v_prev): free dofs from a^n; SPC dofs held;
+  //    prescribed dofs from their curves (LS-DYNA BIRTH/DEATH: active for BIRTH <= t <= DEATH,
+  //    free otherwise).
 #pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
-  for (int k = 0; k < n3; ++k)
+  for (int k = 0; k < n3; ++k) {
+    s.v_prev[k] = s.v_half[k];
     if (s.dof_kind[k] == kFree) s.v_half[k] += dt_avg * s.a[k];
     else if (s.dof_kind[k] == kSpc) s.v_half[k] = 0.0;
+  }
   for (size_t ip = 0; ip < s.model.prescribed.size(); ++ip) {
     const PrescribedMotionNode& p = s.model.prescribed[ip];
     const int k = 3 * p.node + (p.dof - 1);
