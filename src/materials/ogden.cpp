@@ -1,13 +1,13 @@
 // Ogden (LS-DYNA 077_O form) isochoric response and Prony-series viscoelastic update.
 // Equations as implemented: docs/theory.md, "Materials".
 // Compiled with -fno-math-errno -fno-trapping-math (src/elements/sources.cmake): value-safe
-// flags that let GCC vectorise the branch-free lane loops below.
+// flags (sqrt without errno, no FP-trap assumptions) for the branch-free vector code below.
 #include "neckdyn/materials/ogden.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#if defined(__AVX2__)
+#if defined(__AVX__)
 #include <immintrin.h>
 #endif
 
@@ -48,10 +48,79 @@ OgdenParams make_elastic_params(const MatElastic& m) {
 }
 
 // ---- vector math on the lanes ---------------------------------------------------------------
-// glibc's libmvec (AVX2 variants, <= 4 ulp, in practice ~2 ulp measured) when available: the
-// same function for every lane and call, so results are deterministic; scalar libm otherwise.
+// The kernel works on all kOgdenLanes = 8 lanes at once, as two 4-wide GCC vectors (one AVX
+// register each) in the type V below: every intermediate stays in registers, the two halves are
+// two independent dependency chains (the kernel is latency-bound), and each operation is the same
+// element-wise IEEE operation on every lane, so a lane's result depends on its C only.
+// Transcendentals: glibc's libmvec (AVX2 variants, <= 4 ulp, in practice ~2 ulp measured) when
+// available: the same function for every lane and call, so results are deterministic; scalar
+// libm otherwise.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"  // internal inline helpers pass vectors by value
+#endif
 namespace {
-constexpr int NL = kOgdenLanes;
+static_assert(kOgdenLanes == 8, "the lane kernel is written for 8 lanes");
+typedef double V4 __attribute__((vector_size(32)));
+typedef long long M4 __attribute__((vector_size(32)));  // comparison masks
+
+struct V {  // lanes 0-3 in a, 4-7 in b
+  V4 a, b;
+};
+struct M {
+  M4 a, b;
+};
+inline V splat(double x) { return V{V4{x, x, x, x}, V4{x, x, x, x}}; }
+inline V ld(const double* p) {
+  V v;
+  __builtin_memcpy(&v.a, p, sizeof v.a);
+  __builtin_memcpy(&v.b, p + 4, sizeof v.b);
+  return v;
+}
+inline void st(double* p, V v) {
+  __builtin_memcpy(p, &v.a, sizeof v.a);
+  __builtin_memcpy(p + 4, &v.b, sizeof v.b);
+}
+#define NECKDYN_BINOP(op)                                                              \
+  inline V operator op(V x, V y) { return V{x.a op y.a, x.b op y.b}; }                 \
+  inline V operator op(V x, double y) { return V{x.a op y, x.b op y}; }                \
+  inline V operator op(double x, V y) { return V{x op y.a, x op y.b}; }
+NECKDYN_BINOP(+)
+NECKDYN_BINOP(-)
+NECKDYN_BINOP(*)
+NECKDYN_BINOP(/)
+#undef NECKDYN_BINOP
+#define NECKDYN_CMP(op)                                                                \
+  inline M operator op(V x, V y) { return M{x.a op y.a, x.b op y.b}; }                 \
+  inline M operator op(V x, double y) { return M{x.a op y, x.b op y}; }
+NECKDYN_CMP(<)
+NECKDYN_CMP(<=)
+NECKDYN_CMP(>)
+NECKDYN_CMP(!=)
+#undef NECKDYN_CMP
+inline V operator-(V x) { return V{-x.a, -x.b}; }
+inline V& operator+=(V& x, V y) { return x = x + y; }
+inline M operator&(M x, M y) { return M{x.a & y.a, x.b & y.b}; }
+inline M operator~(M x) { return M{~x.a, ~x.b}; }
+inline V sel(M m, V x, V y) { return V{m.a ? x.a : y.a, m.b ? x.b : y.b}; }  // m ? x : y
+inline V vabs(V x) {
+  return V{(V4)((M4)x.a & 0x7fffffffffffffffLL), (V4)((M4)x.b & 0x7fffffffffffffffLL)};
+}
+inline V vmax(V x, V y) { return sel(x > y, x, y); }
+inline V vmin(V x, V y) { return sel(x > y, y, x); }
+
+#if defined(__AVX__)
+inline V vsqrt(V x) {
+  return V{(V4)_mm256_sqrt_pd((__m256d)x.a), (V4)_mm256_sqrt_pd((__m256d)x.b)};
+}
+#else
+inline V vsqrt(V x) {
+  for (int k = 0; k < 4; ++k) {
+    x.a[k] = std::sqrt(x.a[k]);
+    x.b[k] = std::sqrt(x.b[k]);
+  }
+  return x;
+}
+#endif
 
 #if defined(__AVX2__) && defined(__GLIBC__) && !defined(NECKDYN_NO_LIBMVEC)
 }  // namespace
@@ -62,15 +131,18 @@ __m256d _ZGVdN4v_acos(__m256d);
 __m256d _ZGVdN4v_cos(__m256d);
 }
 namespace {
-#define NECKDYN_VMATH(name)                                                         \
-  inline void v_##name(const double* in, double* out, int n) {                      \
-    for (int k = 0; k < n; k += 4)                                                  \
-      _mm256_storeu_pd(out + k, _ZGVdN4v_##name(_mm256_loadu_pd(in + k)));          \
+#define NECKDYN_VMATH(name)                                                            \
+  inline V v_##name(V x) {                                                             \
+    return V{(V4)_ZGVdN4v_##name((__m256d)x.a), (V4)_ZGVdN4v_##name((__m256d)x.b)};    \
   }
 #else
-#define NECKDYN_VMATH(name)                                                         \
-  inline void v_##name(const double* in, double* out, int n) {                      \
-    for (int k = 0; k < n; ++k) out[k] = std::name(in[k]);                          \
+#define NECKDYN_VMATH(name)                                                            \
+  inline V v_##name(V x) {                                                             \
+    for (int k = 0; k < 4; ++k) {                                                      \
+      x.a[k] = std::name(x.a[k]);                                                      \
+      x.b[k] = std::name(x.b[k]);                                                      \
+    }                                                                                  \
+    return x;                                                                          \
   }
 #endif
 NECKDYN_VMATH(log)
@@ -78,171 +150,230 @@ NECKDYN_VMATH(expm1)
 NECKDYN_VMATH(acos)
 NECKDYN_VMATH(cos)
 #undef NECKDYN_VMATH
+
+// (1 + y)^n - 1 for an integer n, 1 <= n <= 32, on the "minus one" form (full relative accuracy
+// at small y, no cancellation): squaring is (1 + y)^2 - 1 = y y + 2 y, a product of two factors
+// (1 + a)(1 + b) - 1 = a b + (a + b). Binary powering from the low bit; n comes from the
+// material parameters, so the control flow does not depend on lane data.
+inline V pow_minus_one(V y, int n) {
+  V r = y;
+  bool have = false;
+  for (;;) {
+    if (n & 1) {
+      r = have ? r * y + (r + y) : y;
+      have = true;
+    }
+    n >>= 1;
+    if (n == 0) break;
+    y = y * y + (y + y);
+  }
+  return r;
+}
+
+// n with alpha_j = n alpha_b exactly, 2 <= |n| <= 32; else 0.
+inline int integer_ratio(double aj, double ab) {
+  if (aj == 0.0 || ab == 0.0) return 0;
+  const double r = aj / ab;
+  if (!(std::abs(r) >= 2.0 && std::abs(r) <= 32.0) || r != std::nearbyint(r) || r * ab != aj)
+    return 0;
+  return static_cast<int>(r);
+}
+
+// Evaluation plan of the terms: terms whose alpha is an exact integer multiple n
+// (2 <= |n| <= 32) of the alpha of a term evaluated by expm1 get m = lbar^alpha - 1 from that
+// term's m by the exact identity lbar^(n a) = (lbar^a)^n, on the minus-one form
+// (pow_minus_one); all others use expm1. A term is a possible base only if its own alpha is no
+// such multiple (no chains). order: the expm1 terms first, then those derived from them.
+struct TermPlan {
+  int nt = -1;
+  double alpha[8]{};
+  int base[8], power[8], order[8];
+};
+
+void make_term_plan(const OgdenParams& p, TermPlan& t) {
+  const int nt = p.nterms;
+  t.nt = nt;
+  int ratio[8][8];
+  bool derivable[8];
+  for (int j = 0; j < nt; ++j) {
+    t.alpha[j] = p.alpha[j];
+    derivable[j] = false;
+    for (int b = 0; b < nt; ++b) {
+      ratio[j][b] = b != j ? integer_ratio(p.alpha[j], p.alpha[b]) : 0;
+      derivable[j] |= ratio[j][b] != 0;
+    }
+  }
+  int no = 0;
+  for (int j = 0; j < nt; ++j) {
+    t.base[j] = -1;
+    t.power[j] = 0;
+    for (int b = 0; b < nt && derivable[j]; ++b)
+      if (ratio[j][b] != 0 && !derivable[b]) {
+        t.base[j] = b;
+        t.power[j] = ratio[j][b];
+        break;
+      }
+    if (t.base[j] < 0) t.order[no++] = j;
+  }
+  for (int j = 0; j < nt; ++j)
+    if (t.base[j] >= 0) t.order[no++] = j;
+}
+
+// The plan of the last parameters seen by this thread (a batch calls the kernel many times with
+// one material): rebuilt whenever nterms or an alpha differs.
+const TermPlan& term_plan(const OgdenParams& p) {
+  thread_local TermPlan cached;
+  bool same = cached.nt == p.nterms;
+  for (int j = 0; j < p.nterms && same; ++j) same = cached.alpha[j] == p.alpha[j];
+  if (!same) make_term_plan(p, cached);
+  return cached;
+}
 }  // namespace
 
 void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
   constexpr double kPi = 3.14159265358979323846;
-  alignas(64) double racos[NL], phi[NL], cosv[NL];
-  // Deviator B = C - q I, scaled by p = sqrt(tr(B^2)/6): eigenvalues 2 cos(phi + 2 pi k/3),
-  // phi = acos(det(B/p)/2)/3.
-  alignas(64) double bn[6][NL];
-#pragma omp simd
-  for (int l = 0; l < NL; ++l) {
-    const double q = (L.C[0][l] + L.C[1][l] + L.C[2][l]) / 3.0;
-    const double b0 = L.C[0][l] - q, b1 = L.C[1][l] - q, b2 = L.C[2][l] - q;
-    const double b3 = L.C[3][l], b4 = L.C[4][l], b5 = L.C[5][l];
-    const double p2 = b0 * b0 + b1 * b1 + b2 * b2 + 2.0 * (b3 * b3 + b4 * b4 + b5 * b5);
-    const double ps = std::sqrt(p2 / 6.0);
-    // (Nearly) isotropic C: any basis is an eigenbasis; Bn = 0 leads to the coordinate axes.
-    const double inv = ps > 1e-150 * q ? 1.0 / ps : 0.0;
-    const double n0 = b0 * inv, n1 = b1 * inv, n2 = b2 * inv, n3 = b3 * inv, n4 = b4 * inv,
-                 n5 = b5 * inv;
-    bn[0][l] = n0; bn[1][l] = n1; bn[2][l] = n2; bn[3][l] = n3; bn[4][l] = n4; bn[5][l] = n5;
-    const double det = n0 * (n1 * n2 - n4 * n4) - n3 * (n3 * n2 - n4 * n5) +
-                       n5 * (n3 * n4 - n1 * n5);
-    const double r = 0.5 * det;
-    racos[l] = r > 1.0 ? 1.0 : (r < -1.0 ? -1.0 : r);
-  }
-  v_acos(racos, phi, NL);
-#pragma omp simd
-  for (int l = 0; l < NL; ++l) {
-    const double ph = phi[l] / 3.0;  // in [0, pi/3]
-    // The most isolated root: the largest (phi <= pi/6) or the smallest; gap >= half the spread.
-    phi[l] = ph <= kPi / 6.0 ? ph : ph + 2.0 * kPi / 3.0;
-  }
-  v_cos(phi, cosv, NL);
+  const int nt = p.nterms;
+  const TermPlan& plan = term_plan(p);
+  const int *base = plan.base, *power = plan.power, *order = plan.order;
+  const V C0 = ld(L.C[0]), C1 = ld(L.C[1]), C2 = ld(L.C[2]), C3 = ld(L.C[3]), C4 = ld(L.C[4]),
+          C5 = ld(L.C[5]);
+  // Deviator B = C - tr(C)/3 I, written 3 B_ii = (C_ii - C_jj) + (C_ii - C_kk) (no rounded
+  // mean is subtracted), scaled by 1/p, p = sqrt(tr(B^2)/6): eigenvalues 2 cos(phi + 2 pi k/3),
+  // phi = acos(det(B/p)/2)/3. With P = 9 tr(B^2) = sum (3 B_ii)^2 + 18 sum C_ij^2: Bn = B/p,
+  // Bn_ii = (3 B_ii) k, Bn_ij = (3 C_ij) k, k = 1/(3 p) = sqrt(6/P).
+  const V d0 = (C0 - C1) + (C0 - C2), d1 = (C1 - C2) + (C1 - C0), d2 = (C2 - C0) + (C2 - C1);
+  const V P = d0 * d0 + d1 * d1 + d2 * d2 + 18.0 * (C3 * C3 + C4 * C4 + C5 * C5);
+  // (Nearly) isotropic C (p <= 1e-150 tr(C)/3): any basis is an eigenbasis; Bn = 0 leads to the
+  // coordinate axes.
+  const V ttr = 1e-150 * (C0 + C1 + C2);
+  const V zero = splat(0.0);
+  const V k = sel(P > 6.0 * (ttr * ttr), vsqrt(6.0 / P), zero);
+  const V k3 = 3.0 * k;
+  const V n0 = d0 * k, n1 = d1 * k, n2 = d2 * k, n3 = C3 * k3, n4 = C4 * k3, n5 = C5 * k3;
+  const V det = n0 * (n1 * n2 - n4 * n4) - n3 * (n3 * n2 - n4 * n5) + n5 * (n3 * n4 - n1 * n5);
+  const V r = 0.5 * det;
+  // phi / 3 in [0, pi/3] (the product by 1/3 is far below acos's own error)
+  const V ph = v_acos(vmin(vmax(r, splat(-1.0)), splat(1.0))) * (1.0 / 3.0);
+  // The most isolated root: the largest (phi <= pi/6) or the smallest; gap >= half the spread.
+  const V iso = 2.0 * v_cos(sel(ph <= kPi / 6.0, ph, ph + 2.0 * kPi / 3.0));
 
-  alignas(64) double cval[3][NL], lc[3][NL];  // eigenvalues of C (Rayleigh quotients), logs
-  alignas(64) double N[3][3][NL];             // eigenvectors N[i][component]
-#pragma omp simd
-  for (int l = 0; l < NL; ++l) {
-    const double n0 = bn[0][l], n1 = bn[1][l], n2 = bn[2][l], n3 = bn[3][l], n4 = bn[4][l],
-                 n5 = bn[5][l];
-    const double iso = 2.0 * cosv[l];
-    // Rows of Bn - iso I span the plane orthogonal to the isolated eigenvector: cross products.
-    const double m0 = n0 - iso, m1 = n1 - iso, m2 = n2 - iso;
-    // r0 = (m0, n3, n5), r1 = (n3, m1, n4), r2 = (n5, n4, m2)
-    const double a0 = n3 * n4 - n5 * m1, a1 = n5 * n3 - m0 * n4, a2 = m0 * m1 - n3 * n3;  // r0 x r1
-    const double c0 = m1 * m2 - n4 * n4, c1 = n4 * n5 - n3 * m2, c2 = n3 * n4 - m1 * n5;  // r1 x r2
-    const double d0 = n4 * n5 - m2 * n3, d1 = m2 * m0 - n5 * n5, d2 = n5 * n3 - n4 * m0;  // r2 x r0
-    const double na = a0 * a0 + a1 * a1 + a2 * a2, nc = c0 * c0 + c1 * c1 + c2 * c2,
-                 nd = d0 * d0 + d1 * d1 + d2 * d2;
-    double v0 = a0, v1 = a1, v2 = a2, nv = na;
-    const bool sc = nc > nv;
-    v0 = sc ? c0 : v0; v1 = sc ? c1 : v1; v2 = sc ? c2 : v2; nv = sc ? nc : nv;
-    const bool sd = nd > nv;
-    v0 = sd ? d0 : v0; v1 = sd ? d1 : v1; v2 = sd ? d2 : v2; nv = sd ? nd : nv;
-    const double inv_v = 1.0 / std::sqrt(nv);
-    const double z0 = v0 * inv_v, z1 = v1 * inv_v, z2 = v2 * inv_v;  // isolated eigenvector
-    // u orthogonal to z: e_k x z with k the axis least aligned with z; w = z x u.
-    const double az0 = std::abs(z0), az1 = std::abs(z1), az2 = std::abs(z2);
-    const bool k0 = (az0 <= az1) & (az0 <= az2);  // no short-circuit: keeps the loop branch-free
-    const bool k1 = (!k0) & (az1 <= az2);
-    double u0 = k0 ? 0.0 : (k1 ? z2 : -z1);
-    double u1 = k0 ? -z2 : (k1 ? 0.0 : z0);
-    double u2 = k0 ? z1 : (k1 ? -z0 : 0.0);
-    const double inv_u = 1.0 / std::sqrt(u0 * u0 + u1 * u1 + u2 * u2);
-    u0 *= inv_u; u1 *= inv_u; u2 *= inv_u;
-    const double w0 = z1 * u2 - z2 * u1, w1 = z2 * u0 - z0 * u2, w2 = z0 * u1 - z1 * u0;
-    // 2 x 2 block of Bn in (u, w) and its Jacobi rotation
-    const double Bu0 = n0 * u0 + n3 * u1 + n5 * u2, Bu1 = n3 * u0 + n1 * u1 + n4 * u2,
-                 Bu2 = n5 * u0 + n4 * u1 + n2 * u2;
-    const double Bw0 = n0 * w0 + n3 * w1 + n5 * w2, Bw1 = n3 * w0 + n1 * w1 + n4 * w2,
-                 Bw2 = n5 * w0 + n4 * w1 + n2 * w2;
-    const double A = u0 * Bu0 + u1 * Bu1 + u2 * Bu2;
-    const double D = w0 * Bw0 + w1 * Bw1 + w2 * Bw2;
-    const double Bo = 0.5 * ((u0 * Bw0 + u1 * Bw1 + u2 * Bw2) + (w0 * Bu0 + w1 * Bu1 + w2 * Bu2));
-    const double zeta = (D - A) / (2.0 * (Bo != 0.0 ? Bo : 1.0));
-    const double az = std::abs(zeta);
-    const double tz = az > 1e150 ? 0.5 / az : 1.0 / (az + std::sqrt(1.0 + zeta * zeta));
-    const double t = Bo != 0.0 ? (zeta < 0.0 ? -tz : tz) : 0.0;
-    const double cr = 1.0 / std::sqrt(1.0 + t * t), sr = t * cr;
-    const double x0 = cr * u0 - sr * w0, x1 = cr * u1 - sr * w1, x2 = cr * u2 - sr * w2;
-    const double y0 = sr * u0 + cr * w0, y1 = sr * u1 + cr * w1, y2 = sr * u2 + cr * w2;
-    N[0][0][l] = x0; N[0][1][l] = x1; N[0][2][l] = x2;
-    N[1][0][l] = y0; N[1][1][l] = y1; N[1][2][l] = y2;
-    N[2][0][l] = z0; N[2][1][l] = z1; N[2][2][l] = z2;
-    // eigenvalues of C as Rayleigh quotients (backward error ~eps |C|, positive)
-    const double C0 = L.C[0][l], C1 = L.C[1][l], C2 = L.C[2][l], C3 = L.C[3][l],
-                 C4 = L.C[4][l], C5 = L.C[5][l];
-    cval[0][l] = C0 * x0 * x0 + C1 * x1 * x1 + C2 * x2 * x2 +
-                 2.0 * (C3 * x0 * x1 + C4 * x1 * x2 + C5 * x2 * x0);
-    cval[1][l] = C0 * y0 * y0 + C1 * y1 * y1 + C2 * y2 * y2 +
-                 2.0 * (C3 * y0 * y1 + C4 * y1 * y2 + C5 * y2 * y0);
-    cval[2][l] = C0 * z0 * z0 + C1 * z1 * z1 + C2 * z2 * z2 +
-                 2.0 * (C3 * z0 * z1 + C4 * z1 * z2 + C5 * z2 * z0);
-  }
-  v_log(&cval[0][0], &lc[0][0], 3 * NL);
+  // Rows of Bn - iso I span the plane orthogonal to the isolated eigenvector: cross products.
+  const V m0 = n0 - iso, m1 = n1 - iso, m2 = n2 - iso;
+  // r0 = (m0, n3, n5), r1 = (n3, m1, n4), r2 = (n5, n4, m2)
+  const V a0 = n3 * n4 - n5 * m1, a1 = n5 * n3 - m0 * n4, a2 = m0 * m1 - n3 * n3;  // r0 x r1
+  const V c0 = m1 * m2 - n4 * n4, c1 = n4 * n5 - n3 * m2, c2 = n3 * n4 - m1 * n5;  // r1 x r2
+  const V e0 = n4 * n5 - m2 * n3, e1 = m2 * m0 - n5 * n5, e2 = n5 * n3 - n4 * m0;  // r2 x r0
+  const V na = a0 * a0 + a1 * a1 + a2 * a2, nc = c0 * c0 + c1 * c1 + c2 * c2,
+          ne = e0 * e0 + e1 * e1 + e2 * e2;
+  V v0 = a0, v1 = a1, v2 = a2, nv = na;
+  const M sc = nc > nv;
+  v0 = sel(sc, c0, v0); v1 = sel(sc, c1, v1); v2 = sel(sc, c2, v2); nv = sel(sc, nc, nv);
+  const M se = ne > nv;
+  v0 = sel(se, e0, v0); v1 = sel(se, e1, v1); v2 = sel(se, e2, v2); nv = sel(se, ne, nv);
+  const V inv_v = 1.0 / vsqrt(nv);
+  const V z0 = v0 * inv_v, z1 = v1 * inv_v, z2 = v2 * inv_v;  // isolated eigenvector
+  // u orthogonal to z: e_k x z with k the axis least aligned with z (|u|^2 in [2/3, 1], not
+  // normalised); w = z x u, |w| = |u|.
+  const V az0 = vabs(z0), az1 = vabs(z1), az2 = vabs(z2);
+  const M k0 = (az0 <= az1) & (az0 <= az2);
+  const M k1 = ~k0 & (az1 <= az2);
+  const V u0 = sel(k0, zero, sel(k1, z2, -z1));
+  const V u1 = sel(k0, -z2, sel(k1, zero, z0));
+  const V u2 = sel(k0, z1, sel(k1, -z0, zero));
+  const V w0 = z1 * u2 - z2 * u1, w1 = z2 * u0 - z0 * u2, w2 = z0 * u1 - z1 * u0;
+  // 2 x 2 block [A Bo; Bo D] of Bn in (u, w) (times |u|^2) and its Jacobi rotation:
+  // t = tan(theta) = sign(zeta) / (|zeta| + sqrt(1 + zeta^2)), zeta = (D - A) / (2 Bo) = h/g, is
+  // t = s/den with den = |h| + sqrt(h^2 + g^2), s = sign(zeta) |g|; the rotated vectors are kept
+  // unnormalised, x = den u - s w, y = s u + den w (x = cos u - sin w, y = sin u + cos w scaled).
+  const V Bu0 = n0 * u0 + n3 * u1 + n5 * u2, Bu1 = n3 * u0 + n1 * u1 + n4 * u2,
+          Bu2 = n5 * u0 + n4 * u1 + n2 * u2;
+  const V Bw0 = n0 * w0 + n3 * w1 + n5 * w2, Bw1 = n3 * w0 + n1 * w1 + n4 * w2,
+          Bw2 = n5 * w0 + n4 * w1 + n2 * w2;
+  const V A = u0 * Bu0 + u1 * Bu1 + u2 * Bu2;
+  const V D = w0 * Bw0 + w1 * Bw1 + w2 * Bw2;
+  const V g = (u0 * Bw0 + u1 * Bw1 + u2 * Bw2) + (w0 * Bu0 + w1 * Bu1 + w2 * Bu2);  // 2 Bo
+  const V h = D - A;
+  const V hg2 = h * h + g * g;
+  // No rotation where the block is diagonal (Bo = 0) or the pair equal to 1e-100 (any basis).
+  const M rot = (g != 0.0) & (hg2 > 1e-200);
+  const V den = sel(rot, vabs(h) + vsqrt(hg2), splat(1.0));
+  const V ag = vabs(g);
+  const V s = sel(rot, sel(h * g < 0.0, -ag, ag), zero);  // sign(zeta), zeta = +-0 counts as +
+  const V x0 = den * u0 - s * w0, x1 = den * u1 - s * w1, x2 = den * u2 - s * w2;
+  const V y0 = s * u0 + den * w0, y1 = s * u1 + den * w1, y2 = s * u2 + den * w2;
+  // Eigenvalues of C as Rayleigh quotients (backward error ~eps |C|, positive).
+  auto quad = [&](V f0, V f1, V f2) {
+    return C0 * f0 * f0 + C1 * f1 * f1 + C2 * f2 * f2 +
+           2.0 * (C3 * f0 * f1 + C4 * f1 * f2 + C5 * f2 * f0);
+  };
+  const V qx = quad(x0, x1, x2), qy = quad(y0, y1, y2);  // x^T C x, y^T C y
+  const V cz = quad(z0, z1, z2);
+  const V cx = qx / (x0 * x0 + x1 * x1 + x2 * x2), cy = qy / (y0 * y0 + y1 * y1 + y2 * y2);
+  const V lx = v_log(cx), ly = v_log(cy), lz = v_log(cz);
 
-  // log lbar_i = e_i in difference form (equal stretches give exactly equal values), then the
-  // terms: m_i = lbar_i^alpha - 1 = expm1(alpha e_i).
-  alignas(64) double e[3][NL], x[3][NL], m[3][NL];
-  alignas(64) double tau[3][NL] = {}, W[NL] = {}, Gt[NL] = {};
-#pragma omp simd
-  for (int l = 0; l < NL; ++l) {
-    const double l0 = 0.5 * lc[0][l], l1 = 0.5 * lc[1][l], l2 = 0.5 * lc[2][l];
-    e[0][l] = ((l0 - l1) + (l0 - l2)) / 3.0;
-    e[1][l] = ((l1 - l2) + (l1 - l0)) / 3.0;
-    e[2][l] = ((l2 - l0) + (l2 - l1)) / 3.0;
-  }
-  for (int j = 0; j < p.nterms; ++j) {
+  // log lbar_i = e_i in difference form (equal stretches give exactly equal values):
+  // e_i = ((l_i - l_j) + (l_i - l_k))/3 with l = log(c)/2, i.e. e_i = f_i / 6. Then the terms:
+  // m_i = lbar_i^alpha - 1 = expm1(alpha e_i) = expm1((alpha / 6) f_i).
+  const V fx = (lx - ly) + (lx - lz);
+  const V fy = (ly - lz) + (ly - lx);
+  V Tx = zero, Ty = zero, Tz = zero, W = zero, Gt = zero;  // T_i = 3 tau_i
+  V mx[8], my[8], mz[8];  // m of every term (the bases of derived terms)
+  for (int o = 0; o < nt; ++o) {
+    const int j = order[o], b = base[j], n = power[j];
     const double a = p.alpha[j], mu = p.mu[j];
     if (a == 0.0) continue;  // limit alpha -> 0: mu * sum_i log lbar_i = 0
-    for (int i = 0; i < 3; ++i)
-#pragma omp simd
-      for (int l = 0; l < NL; ++l) x[i][l] = a * e[i][l];
-    v_expm1(&x[0][0], &m[0][0], 3 * NL);
-    const double mu_a = mu / a, half_mua = 0.5 * std::abs(mu * a);
-#pragma omp simd
-    for (int l = 0; l < NL; ++l) {
-      const double m0 = m[0][l], m1 = m[1][l], m2 = m[2][l];
-      tau[0][l] += mu * ((m0 - m1) + (m0 - m2)) / 3.0;
-      tau[1][l] += mu * ((m1 - m2) + (m1 - m0)) / 3.0;
-      tau[2][l] += mu * ((m2 - m0) + (m2 - m1)) / 3.0;
-      W[l] += mu_a * (m0 + m1 + m2);
-      const double mx = m0 > m1 ? (m0 > m2 ? m0 : m2) : (m1 > m2 ? m1 : m2);
-      Gt[l] += half_mua * (1.0 + mx);
+    V M0, M1, M2;
+    if (b < 0) {
+      const double a6 = a / 6.0;
+      M0 = v_expm1(a6 * fx);
+      M1 = v_expm1(a6 * fy);
+      // lbar_x lbar_y lbar_z = 1 (e_x + e_y + e_z = 0): 1 + m_z = 1/((1 + m_x)(1 + m_y)), on the
+      // minus-one form. z is the isolated (largest |e|) stretch, so its m keeps full relative
+      // accuracy; the pair x, y that may coincide keeps the same formula for both.
+      const V mxy = M0 * M1 + (M0 + M1);
+      M2 = -mxy / (1.0 + mxy);
+    } else {
+      const int an = n < 0 ? -n : n;
+      M0 = pow_minus_one(mx[b], an);
+      M1 = pow_minus_one(my[b], an);
+      M2 = pow_minus_one(mz[b], an);
+      if (n < 0) {  // (1 + m)^-1 - 1 = -m / (1 + m)
+        M0 = -M0 / (1.0 + M0);
+        M1 = -M1 / (1.0 + M1);
+        M2 = -M2 / (1.0 + M2);
+      }
     }
+    mx[j] = M0; my[j] = M1; mz[j] = M2;
+    const double mu_a = mu / a, half_mua = 0.5 * std::abs(mu * a);
+    Tx += mu * ((M0 - M1) + (M0 - M2));
+    Ty += mu * ((M1 - M2) + (M1 - M0));
+    Tz += mu * ((M2 - M0) + (M2 - M1));
+    W += mu_a * (M0 + M1 + M2);
+    Gt += half_mua * (1.0 + vmax(vmax(M0, M1), M2));
   }
-#pragma omp simd
-  for (int l = 0; l < NL; ++l) {
-    double S0 = 0, S1 = 0, S2 = 0, S3 = 0, S4 = 0, S5 = 0;
-    // S = sum_i tau_i / c_i N_i (x) N_i, unrolled (keeps the lane loop vectorisable)
-#define NECKDYN_ADD_PRINCIPAL(i)                                               \
-  {                                                                            \
-    const double s = tau[i][l] / cval[i][l];                                   \
-    const double n0 = N[i][0][l], n1 = N[i][1][l], n2 = N[i][2][l];            \
-    S0 += s * n0 * n0;                                                         \
-    S1 += s * n1 * n1;                                                         \
-    S2 += s * n2 * n2;                                                         \
-    S3 += s * n0 * n1;                                                         \
-    S4 += s * n1 * n2;                                                         \
-    S5 += s * n2 * n0;                                                         \
-  }
-    NECKDYN_ADD_PRINCIPAL(0)
-    NECKDYN_ADD_PRINCIPAL(1)
-    NECKDYN_ADD_PRINCIPAL(2)
-#undef NECKDYN_ADD_PRINCIPAL
-    const double at0 = std::abs(tau[0][l]), at1 = std::abs(tau[1][l]), at2 = std::abs(tau[2][l]);
-    const double tmax = at0 > at1 ? (at0 > at2 ? at0 : at2) : (at1 > at2 ? at1 : at2);
-    L.S[0][l] = S0; L.S[1][l] = S1; L.S[2][l] = S2;
-    L.S[3][l] = S3; L.S[4][l] = S4; L.S[5][l] = S5;
-    L.W[l] = W[l];
-    // Material part bound plus the largest principal isochoric Kirchhoff stress (initial-stress
-    // term of the acoustic tensor). At C = I: G0.
-    L.shear_tangent[l] = Gt[l] + tmax;
-    // stretches, descending (exact sorting network)
-    const double c0 = cval[0][l], c1 = cval[1][l], c2 = cval[2][l];
-    const double hi01 = c0 > c1 ? c0 : c1, lo01 = c0 > c1 ? c1 : c0;
-    const double hi = hi01 > c2 ? hi01 : c2, t = hi01 > c2 ? c2 : hi01;
-    const double mid = lo01 > t ? lo01 : t, lo = lo01 > t ? t : lo01;
-    const double lc0 = lc[0][l], lc1 = lc[1][l], lc2 = lc[2][l];
-    const double lmax01 = lc0 > lc1 ? lc0 : lc1;
-    L.log_lambda_max[l] = 0.5 * (lmax01 > lc2 ? lmax01 : lc2);  // log is monotonic
-    L.lambda[0][l] = std::sqrt(hi);
-    L.lambda[1][l] = std::sqrt(mid);
-    L.lambda[2][l] = std::sqrt(lo);
-  }
+  // S = sum_i tau_i / c_i N_i (x) N_i; for the unnormalised x, y: tau / (x^T C x) x (x) x.
+  const V sx = Tx / (3.0 * qx), sy = Ty / (3.0 * qy), sz = Tz / (3.0 * cz);
+  const V px0 = sx * x0, px1 = sx * x1, px2 = sx * x2;
+  const V py0 = sy * y0, py1 = sy * y1, py2 = sy * y2;
+  const V pz0 = sz * z0, pz1 = sz * z1, pz2 = sz * z2;
+  st(L.S[0], px0 * x0 + py0 * y0 + pz0 * z0);
+  st(L.S[1], px1 * x1 + py1 * y1 + pz1 * z1);
+  st(L.S[2], px2 * x2 + py2 * y2 + pz2 * z2);
+  st(L.S[3], px0 * x1 + py0 * y1 + pz0 * z1);
+  st(L.S[4], px1 * x2 + py1 * y2 + pz1 * z2);
+  st(L.S[5], px2 * x0 + py2 * y0 + pz2 * z0);
+  st(L.W, W);
+  // Material part bound plus the largest principal isochoric Kirchhoff stress (initial-stress
+  // term of the acoustic tensor; max |tau_i| = max |T_i| / 3). At C = I: G0.
+  st(L.shear_tangent, Gt + vmax(vmax(vabs(Tx), vabs(Ty)), vabs(Tz)) * (1.0 / 3.0));
+  // stretches, descending (exact sorting network)
+  const V hi01 = vmax(cx, cy), lo01 = vmin(cx, cy);
+  const V hi = vmax(hi01, cz), t = vmin(hi01, cz);
+  const V mid = vmax(lo01, t), lo = vmin(lo01, t);
+  st(L.log_lambda_max, 0.5 * vmax(vmax(lx, ly), lz));  // log is monotonic
+  st(L.lambda[0], vsqrt(hi));
+  st(L.lambda[1], vsqrt(mid));
+  st(L.lambda[2], vsqrt(lo));
 }
 
 OgdenIso ogden_isochoric(const OgdenParams& p, const Sym6& C) {
