@@ -579,6 +579,11 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   const int n = std::min(NL, ne - e0);
   int el[NL];
   for (int l = 0; l < NL; ++l) el[l] = e0 + (l < n ? l : 0);
+  // lanes h..h+3 of a per-element array: one load when they are 4 consecutive elements
+  const auto lanes_of = [&](const std::vector<double>& a, int h) {
+    return h + kLaneW <= n ? lv_load(&a[static_cast<size_t>(e0 + h)])
+                           : lv_make(a[el[h]], a[el[h + 1]], a[el[h + 2]], a[el[h + 3]]);
+  };
 
   // software prefetch of the next block's gradients, connectivity and h.X (moves no number)
   if (e0 + NL < ne) {
@@ -729,7 +734,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   // bulk-viscosity length cbrt(J V0), used only in compression (each lane's value is a
   // function of that lane's numbers alone: the vector cube root is lane-wise)
   for (int h = 0; h < NL; h += W) {
-    const V V0 = lv_make(V0_[el[h]], V0_[el[h + 1]], V0_[el[h + 2]], V0_[el[h + 3]]);
+    const V V0 = lanes_of(V0_, h);
     const V ed = lv_load(edk + h);
     if (((ed < zero)[0] | (ed < zero)[1] | (ed < zero)[2] | (ed < zero)[3]) == 0) {
       lv_store(lbv + h, zero);
@@ -745,7 +750,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   const V K = lv_set(mat_.K), rho = lv_set(mat_.rho);
   for (int h = 0; h < NL; h += W) {
     const int* eh = el + h;
-    const V V0 = lv_make(V0_[eh[0]], V0_[eh[1]], V0_[eh[2]], V0_[eh[3]]);
+    const V V0 = lanes_of(V0_, h);
     V Sp[6], Ep[6];
     {
       const double* rs[W] = {S_prev_[eh[0]].data(), S_prev_[eh[1]].data(),
@@ -842,10 +847,10 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     // R = coef sum_alpha q_alpha (x) hX_alpha
     V Q[9], fa[24];
     for (int c = 0; c < 9; ++c) Q[c] = V0 * P[c];
-    V ehg = lv_make(ehg_[eh[0]], ehg_[eh[1]], ehg_[eh[2]], ehg_[eh[3]]);
+    V ehg = hg_on && hg_stiff ? zero : lanes_of(ehg_, h);  // IHQ >= 4: recomputed, not summed
     V qc[4][3];
     if (hg_on) {
-      const V hk = lv_make(hgk_[eh[0]], hgk_[eh[1]], hgk_[eh[2]], hgk_[eh[3]]);
+      const V hk = lanes_of(hgk_, h);
       const V coef = hg_stiff ? hk : hk * cw;
       V sq = zero;
       for (int al = 0; al < 4; ++al) {
