@@ -778,6 +778,12 @@ TEST(SolidBatch, FailureReportsLowestElement) {
       const SolidPassResult r = b.compute(x.data(), v.data(), 1e-6);
       EXPECT_EQ(r.failed, expected) << fc.name << " push " << push;
       EXPECT_FALSE(r.failed_nan);
+      if (r.failed >= 0) {  // a failed element contributes no force and reports no stress
+        const size_t nf = static_cast<size_t>(b.nodes_per_element()) * 3;
+        for (size_t k = 0; k < nf; ++k) EXPECT_EQ(b.forces()[r.failed * nf + k], 0.0) << fc.name;
+        if (fc.form == SolidFormulation::Hex1Point)
+          for (double s : b.cauchy_stress(r.failed, x.data())) EXPECT_EQ(s, 0.0) << fc.name;
+      }
     }
     std::vector<double> x = m.X;
     x[3 * 26] = std::nan("");
