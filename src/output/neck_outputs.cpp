@@ -297,9 +297,10 @@ void NeckOutputs::sample(const Simulation& sim) {
   Impl& o = *impl_;
   const double t = sim.time();
   const int64_t nt = static_cast<int64_t>(o.tracked.size());
+  const std::vector<Simulation::ElementPeak>& peaks = sim.element_peaks();
 #pragma omp parallel for schedule(static) if (nt >= 4096)  // each element's own slots
   for (int64_t i = 0; i < nt; ++i) {
-    const Simulation::ElementPeak r = sim.element_peak(o.tracked[i]);
+    const Simulation::ElementPeak& r = peaks[o.tracked[i]];
     if (r.max_principal_strain > o.emax[i]) {
       o.emax[i] = r.max_principal_strain;
       o.temax[i] = t;

@@ -156,9 +156,10 @@ void RunOutputs::sample(const Simulation& sim) {
   // Element maxima are tracked every cycle, so a short peak is not missed between outputs
   // (each element's own slots: the same on any number of threads).
   const int64_t ns = static_cast<int64_t>(m.solids.size());
+  const std::vector<Simulation::ElementPeak>& peaks = sim.element_peaks();
 #pragma omp parallel for schedule(static) if (ns >= 4096)
   for (int64_t i = 0; i < ns; ++i) {
-    const auto r = sim.element_peak(static_cast<int32_t>(i));
+    const Simulation::ElementPeak& r = peaks[i];
     if (r.max_principal_strain > o.max_strain[i]) {
       o.max_strain[i] = r.max_principal_strain;
       o.t_max_strain[i] = t;

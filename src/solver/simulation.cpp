@@ -66,6 +66,8 @@ struct Simulation::Impl {
   std::unique_ptr<JointSet> joints;        // null when the model has none
   std::vector<Eigen::Vector3d> joint_moments;  // [rigid body] moments from the joints
   std::vector<std::pair<int32_t, int32_t>> solid_loc;  // Model::solids -> (batch, local)
+  mutable std::vector<Simulation::ElementPeak> peaks;  // element_peaks() of cycle peaks_cycle
+  mutable int64_t peaks_cycle = -1;
   // Node gather table: for node i, entries [ptr[i], ptr[i+1]) are offsets into the force
   // buffer of batch gather_batch[k]; summed in this fixed order.
   std::vector<int64_t> gather_ptr;
@@ -700,6 +702,26 @@ Simulation::ElementPeak Simulation::element_peak(int32_t solid) const {
   if (b < 0) return {};
   const SolidBatch& B = impl_->batches[b];
   return {B.max_principal_log_strain(e), B.internal_energy(e) / B.reference_volume(e)};
+}
+
+const std::vector<Simulation::ElementPeak>& Simulation::element_peaks() const {
+  const Impl& s = *impl_;
+  if (s.peaks_cycle != s.cycles || s.peaks.size() != s.solid_loc.size()) {
+    const int64_t ns = static_cast<int64_t>(s.solid_loc.size());
+    s.peaks.resize(ns);
+#pragma omp parallel for schedule(static) if (ns >= 4096)
+    for (int64_t i = 0; i < ns; ++i) {
+      const auto [b, e] = s.solid_loc[i];
+      if (b < 0) {  // an element of a rigid body
+        s.peaks[i] = ElementPeak{};
+        continue;
+      }
+      const SolidBatch& B = s.batches[b];
+      s.peaks[i] = {B.max_principal_log_strain(e), B.internal_energy(e) / B.reference_volume(e)};
+    }
+    s.peaks_cycle = s.cycles;
+  }
+  return s.peaks;
 }
 
 Simulation::DiscreteResult Simulation::discrete_result(int32_t i) const {

@@ -82,6 +82,9 @@ class Simulation {
     double energy_density = 0;
   };
   ElementPeak element_peak(int32_t solid) const;
+  // element_peak of every solid (by Model::solids index; zero for rigid-body solids), formed
+  // once per cycle and shared by the callers of that cycle.
+  const std::vector<ElementPeak>& element_peaks() const;
 
   // Discrete elements, by Model::discretes index.
   struct DiscreteResult {
