@@ -68,11 +68,11 @@ struct Simulation::Impl {
   std::vector<std::pair<int32_t, int32_t>> solid_loc;  // Model::solids -> (batch, local)
   mutable std::vector<Simulation::ElementPeak> peaks;  // element_peaks() of cycle peaks_cycle
   mutable int64_t peaks_cycle = -1;
-  // Node gather table: for node i, entries [ptr[i], ptr[i+1]) are offsets into the force
-  // buffer of batch gather_batch[k]; summed in this fixed order.
+  // Node gather table: for node i, entries [ptr[i], ptr[i+1]) point at the force rows (3
+  // doubles) of its elements in the batches' and the discrete set's force buffers (allocated
+  // once, in their constructors); summed in this fixed order.
   std::vector<int64_t> gather_ptr;
-  std::vector<int32_t> gather_batch;
-  std::vector<int64_t> gather_off;
+  std::vector<const double*> gather_src;
 
   double t = 0.0;
   double dt_prev = 0.0;  // Δt^{n-1/2}: the step that led to the current state
@@ -190,8 +190,7 @@ void Simulation::Impl::build() {
       for (int k = 0; k < 2; ++k) ++count[discretes->node(e, k) + 1];
   gather_ptr.assign(nn + 1, 0);
   for (int i = 0; i < nn; ++i) gather_ptr[i + 1] = gather_ptr[i] + count[i + 1];
-  gather_batch.resize(gather_ptr[nn]);
-  gather_off.resize(gather_ptr[nn]);
+  gather_src.resize(gather_ptr[nn]);
   std::vector<int64_t> fill(gather_ptr.begin(), gather_ptr.end() - 1);
   for (size_t b = 0; b < batches.size(); ++b) {
     const SolidBatch& B = batches[b];
@@ -199,18 +198,14 @@ void Simulation::Impl::build() {
     for (int e = 0; e < B.size(); ++e)
       for (int k = 0; k < npe; ++k) {
         const int32_t n = B.nodes(e)[k];
-        const int64_t slot = fill[n]++;
-        gather_batch[slot] = static_cast<int32_t>(b);
-        gather_off[slot] = (static_cast<int64_t>(e) * npe + k) * 3;
+        gather_src[fill[n]++] = B.forces() + (static_cast<int64_t>(e) * npe + k) * 3;
       }
   }
   if (discretes)
     for (int e = 0; e < discretes->size(); ++e)
       for (int k = 0; k < 2; ++k) {
         const int32_t n = discretes->node(e, k);
-        const int64_t slot = fill[n]++;
-        gather_batch[slot] = static_cast<int32_t>(batches.size());
-        gather_off[slot] = (static_cast<int64_t>(e) * 2 + k) * 3;
+        gather_src[fill[n]++] = discretes->forces() + (static_cast<int64_t>(e) * 2 + k) * 3;
       }
   mass_phys = mass;
   phys_mass_total = 0.0;
@@ -468,14 +463,11 @@ double Simulation::Impl::force_pass(double dt_hist) {
 
 void Simulation::Impl::assemble_and_accelerate() {
   const double g[3] = {body_acceleration(0, t), body_acceleration(1, t), body_acceleration(2, t)};
-  std::vector<const double*> bases(batches.size() + 1, nullptr);
-  for (size_t b = 0; b < batches.size(); ++b) bases[b] = batches[b].forces();
-  if (discretes) bases[batches.size()] = discretes->forces();
 #pragma omp parallel for schedule(static) if (3 * nn >= kParallelDofs)
   for (int i = 0; i < nn; ++i) {
     double f[3] = {-mass_phys[i] * g[0], -mass_phys[i] * g[1], -mass_phys[i] * g[2]};
     for (int64_t k = gather_ptr[i]; k < gather_ptr[i + 1]; ++k) {
-      const double* fe = bases[gather_batch[k]] + gather_off[k];
+      const double* fe = gather_src[k];
       f[0] += fe[0];
       f[1] += fe[1];
       f[2] += fe[2];
