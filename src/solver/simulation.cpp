@@ -613,6 +613,7 @@ void Simulation::step() {
       const double f_action = s.dof_kind[k] == kFree ? fext : s.mass[i] * s.a[k] - s.force[k] + fext;
       w += f_action * dt_avg * 0.5 * (s.v_prev[k] + s.v_half[k]);
       s.dx_prev[k] = dt * s.v_half[k];
+      s.x[k] += s.dx_prev[k];  // 3. (rigid-body nodes are placed below)
     }
     s.work_chunks[ch] = w;
   }
@@ -620,9 +621,7 @@ void Simulation::step() {
   for (double w : s.work_chunks) work += w;
   s.external_work += work;
 
-  // 3. Positions x^{n+1}.
-#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
-  for (int k = 0; k < n3; ++k) s.x[k] += s.dx_prev[k];
+  // 3. Positions x^{n+1}: the deformable dofs in the loop above (one pass over the dofs).
   // Rigid bodies: Newton-Euler step with the forces on their nodes at t^n, then their nodes.
   if (s.rigids) {
     const bool implicit = s.discretes && s.options.implicit_body_damping;
