@@ -227,7 +227,7 @@ int check_deck_command(const RunConfig& cfg) {
       std::printf("initial step: %.6g\n", sim.initial_dt());
     const double cycles = model.termination.endtim / sim.initial_dt();
     // Cost per element-cycle on one core, as measured (docs/performance.md, round 3): one-point
-    // hexa 0.45 us (the whole cycle of the CMM main job per element; the 40^3 block: 0.38 us),
+    // hexa 0.43 us (the whole cycle of the CMM main job per element; the 40^3 block: 0.37 us),
     // selective-reduced hexa 2.0 us, wedge 1.6 us (bench/); discrete elements and joints are
     // negligible beside them.
     double per_cycle = 0.0;
@@ -235,7 +235,7 @@ int check_deck_command(const RunConfig& cfg) {
       const Part& part = model.parts[el.part];
       if (part.section < 0 || std::holds_alternative<MatRigid>(model.materials[part.material].data)) continue;
       if (el.shape == SolidShape::Wedge6) per_cycle += 1.6e-6;
-      else per_cycle += model.sections[part.section].elform == 2 ? 2.0e-6 : 0.45e-6;
+      else per_cycle += model.sections[part.section].elform == 2 ? 2.0e-6 : 0.43e-6;
     }
     const double wall = cycles * per_cycle;
     std::printf("end time: %.6g, estimated cycles: %.0f, estimated wall time: %s (one core)\n",
