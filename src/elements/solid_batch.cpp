@@ -296,11 +296,6 @@ inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
   if (k < m)
     for (int i = 0; i < kLaneW; ++i) p[i][k] = in[k][i];
 }
-// (x, y, z) of nodes n0..n3 (offsets of x) into three lane vectors
-inline void lv_gather3(const double* x, size_t n0, size_t n1, size_t n2, size_t n3, LaneV out[3]) {
-  const double* const p[kLaneW] = {x + n0, x + n1, x + n2, x + n3};
-  lv_rows_to_lanes(p, 3, out);
-}
 #else
 inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, LaneV* out) {
   for (int k = 0; k < m; ++k) out[k] = lv_make(p[0][k], p[1][k], p[2][k], p[3][k]);
@@ -309,10 +304,12 @@ inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
   for (int k = 0; k < m; ++k)
     for (int i = 0; i < kLaneW; ++i) p[i][k] = in[k][i];
 }
-inline void lv_gather3(const double* x, size_t n0, size_t n1, size_t n2, size_t n3, LaneV out[3]) {
-  for (int d = 0; d < 3; ++d) out[d] = lv_make(x[n0 + d], x[n1 + d], x[n2 + d], x[n3 + d]);
-}
 #endif
+// (x, y, z) of nodes n0..n3 (offsets of x) into three lane vectors
+inline void lv_gather3(const double* x, size_t n0, size_t n1, size_t n2, size_t n3, LaneV out[3]) {
+  const double* const p[kLaneW] = {x + n0, x + n1, x + n2, x + n3};
+  lv_rows_to_lanes(p, 3, out);
+}
 
 // Cube root of a > 0 on the lanes: exp(log(a) / 3) with glibc's libmvec (the same vector
 // functions the Ogden kernel uses), then one Newton step y -= (y - a / y^2) / 3, which brings
@@ -642,6 +639,8 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       }
       if (hg_stiff) lv_hourglass_modes(yr, hy);
     }
+    // (The same pass for v. Written out twice on purpose: as one lambda for x and v GCC
+    // contracts the multiply-adds in another order, and the results change in the last bits.)
     {
       V y1[3];
       lv_gather3(v, n0, n1, n2, n3, y1);

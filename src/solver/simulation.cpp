@@ -51,7 +51,8 @@ struct Simulation::Impl {
   // Node state, 3 per node. v_half holds v^{n+1/2} after the update of a cycle.
   std::vector<double> X, x, v_half, v_now, a, mass, mass_phys, force;
   std::vector<uint8_t> dof_kind;
-  std::vector<double> dx_prev;  // x^{n+1} - x^n of the step just taken
+  std::vector<double> dx_prev;  // x^{n+1} - x^n of the step just taken (stored: x += dt v
+                                // written without it is contracted to an FMA, other last bits)
   std::vector<double> v_prev;   // v^{n-1/2} during a cycle, for the external work
   std::vector<double> pm_base;  // per prescribed motion: position when it became active (NaN before)
   std::vector<double> work_chunks;  // external work per chunk of dofs (stage 2)
@@ -688,16 +689,9 @@ Simulation::ElementResult Simulation::element_result(int32_t solid) const {
   return r;
 }
 
-Simulation::ElementPeak Simulation::element_peak(int32_t solid) const {
-  const auto [b, e] = impl_->solid_loc[solid];
-  if (b < 0) return {};
-  const SolidBatch& B = impl_->batches[b];
-  return {B.max_principal_log_strain(e), B.internal_energy(e) / B.reference_volume(e)};
-}
-
 const std::vector<Simulation::ElementPeak>& Simulation::element_peaks() const {
   const Impl& s = *impl_;
-  if (s.peaks_cycle != s.cycles || s.peaks.size() != s.solid_loc.size()) {
+  if (s.peaks_cycle != s.cycles) {
     const int64_t ns = static_cast<int64_t>(s.solid_loc.size());
     s.peaks.resize(ns);
 #pragma omp parallel for schedule(static) if (ns >= 4096)

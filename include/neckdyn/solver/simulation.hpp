@@ -76,14 +76,12 @@ class Simulation {
   };
   ElementResult element_result(int32_t solid) const;
   // The two numbers the outputs track every cycle (the same as element_result's), without the
-  // stress: for loops over all solids each cycle. solid must be a valid Model::solids index.
+  // stress, for every solid (by Model::solids index; zero for rigid-body solids): formed once
+  // per cycle and shared by the callers of that cycle.
   struct ElementPeak {
     double max_principal_strain = 0;
     double energy_density = 0;
   };
-  ElementPeak element_peak(int32_t solid) const;
-  // element_peak of every solid (by Model::solids index; zero for rigid-body solids), formed
-  // once per cycle and shared by the callers of that cycle.
   const std::vector<ElementPeak>& element_peaks() const;
 
   // Discrete elements, by Model::discretes index.
