@@ -464,13 +464,48 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
     Sm_prev_.assign(ne, Sym6{});
     Em_prev_.assign(ne, Sym6{});
   }
-  force_.assign(static_cast<size_t>(ne) * npe_ * 3, 0.0);
+  if (init.keep_element_forces) force_.assign(static_cast<size_t>(ne) * npe_ * 3, 0.0);
+  // Force groups: runs of kGroupElements consecutive elements; each node a group touches gets
+  // one row in that group, numbered in order of first appearance. For each row, the offsets
+  // of its corners in the unit's force buffer ([element - first][npe][3]), in element order.
+  static_assert(kGroupElements % kOgdenLanes == 0, "a force group is whole blocks");
+  static_assert(kGroupElements * kMaxNodes * 3 <= 65536, "buffer offsets fit 16 bits");
+  const int ngroups = (ne + kGroupElements - 1) / kGroupElements;
+  int32_t max_node = -1;
+  for (int32_t n : conn_) max_node = std::max(max_node, n);
+  std::vector<int32_t> group_of(static_cast<size_t>(max_node) + 1, -1), row_of(group_of.size(), 0);
+  group_row0_.assign(static_cast<size_t>(ngroups) + 1, 0);
+  std::vector<int32_t> start;  // per row of the group: first slot in corner_off_, then fill
+  for (int g = 0; g < ngroups; ++g) {
+    const int32_t r0 = static_cast<int32_t>(row_node_.size());
+    group_row0_[g] = r0;
+    const int eg = g * kGroupElements, e1 = std::min(ne, eg + kGroupElements);
+    const size_t c0 = static_cast<size_t>(eg) * npe_;  // the group's first corner
+    for (size_t k = c0; k < static_cast<size_t>(e1) * npe_; ++k) {  // rows and their counts
+      const int32_t n = conn_[k];
+      if (group_of[n] != g) {
+        group_of[n] = g;
+        row_of[n] = static_cast<int32_t>(row_node_.size()) - r0;
+        row_node_.push_back(n);
+        row_count_.push_back(0);
+      }
+      ++row_count_[r0 + row_of[n]];  // <= kGroupElements * npe
+    }
+    const int nr = static_cast<int>(row_node_.size()) - r0;
+    start.assign(nr, 0);
+    for (int r = 1; r < nr; ++r) start[r] = start[r - 1] + row_count_[r0 + r - 1];
+    corner_off_.resize(static_cast<size_t>(e1) * npe_);
+    for (size_t k = c0; k < static_cast<size_t>(e1) * npe_; ++k)  // in element order per row
+      corner_off_[c0 + start[row_of[conn_[k]]]++] = static_cast<uint16_t>((k - c0) * 3);
+  }
+  group_row0_[ngroups] = static_cast<int32_t>(row_node_.size());
+  row_f_.assign(3 * row_node_.size(), 0.0);
   eint_.assign(ne, 0.0);
   ehg_.assign(ne, 0.0);
   strain_.assign(ne, 0.0);
   dt_.assign(ne, 0.0);
   fail_.assign(ne, 0);
-  unit_result_.assign(static_cast<size_t>((ne + kOgdenLanes - 1) / kOgdenLanes), SolidPassResult{});
+  unit_result_.assign(static_cast<size_t>(ngroups), SolidPassResult{});
   // One-point hexa: the Cauchy stress is formed when asked for (cauchy_stress), not each cycle.
   sigma_.assign(form_ == SolidFormulation::Hex1Point ? 0 : ne, Sym6{});
 }
@@ -562,7 +597,8 @@ void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) con
 // element and are not written back. An element's numbers do not depend on its lane or block
 // (lane-independent kernel), so the static split over threads changes nothing. Inverted or
 // non-finite elements run on with F = I in their lane and are not written back.
-void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt, int blk) {
+void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt, int blk,
+                                    double* fout) {
   constexpr int NL = kOgdenLanes;
   constexpr int W = kLaneW;
   using V = LaneV;
@@ -598,7 +634,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   alignas(64) double Ek[6][NL], Cik[6][NL];
   OgdenLanes lanes;
   // results, [lane][component] (the element's own layout), written back lane by lane
-  alignas(64) double fo[NL][24];     // nodal forces [a][i]
+  alignas(64) double fo[NL][24];     // nodal forces [a][i] of the lanes past the batch's end
   alignas(64) double hno[NL][36];    // advanced Prony history [k][c]
   alignas(64) double Eo[NL][6], Smo[NL][6];
   alignas(64) double worko[NL], ehgo[NL], dto[NL], fino[NL];
@@ -807,14 +843,15 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     direct_half[h / W] = direct;
     double *rF[W], *rH[W], *rE[W], *rS[W];
     for (int i = 0; i < W; ++i) {
+      // forces to the unit's buffer (fout: element e0 + l at 24 l), summed into the group's
+      // node rows by compute_unit once the unit is done
+      rF[i] = h + i < n ? fout + 24 * (h + i) : fo[h + i];
       if (direct) {
         const size_t e = static_cast<size_t>(e0 + h + i);
-        rF[i] = &force_[e * 24];
         rH[i] = np > 0 ? &prony_h_[e * 6 * np] : nullptr;
         rE[i] = E_prev_[e].data();
         rS[i] = S_prev_[e].data();
       } else {
-        rF[i] = fo[h + i];
         rH[i] = hno[h + i];
         rE[i] = Eo[h + i];
         rS[i] = Smo[h + i];
@@ -922,7 +959,6 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       fail_[e] = 1;
       continue;
     }
-    std::memcpy(&force_[static_cast<size_t>(e) * 24], fo[l], sizeof fo[l]);
     for (int k = 0; k < np; ++k)
       std::memcpy(&prony_h_[(static_cast<size_t>(e) * np + k) * 6], hno[l] + 6 * k,
                   6 * sizeof(double));
@@ -940,8 +976,14 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   }
 }
 
+void SolidBatch::add_node_forces(double* f) const {
+  for (size_t r = 0; r < row_node_.size(); ++r)
+    for (int d = 0; d < 3; ++d) f[3 * static_cast<size_t>(row_node_[r]) + d] += row_f_[3 * r + d];
+}
+
 // Selective reduced forms: per element, the Ogden point function on its 8 (6) points at once.
-void SolidBatch::compute_selective_block(const double* x, const double* v, double dt, int blk) {
+void SolidBatch::compute_selective_block(const double* x, const double* v, double dt, int blk,
+                                         double* fout) {
   (void)dt;
   const int ne = size();
   const int np = std::max(mat_.nprony, 0);
@@ -950,7 +992,7 @@ void SolidBatch::compute_selective_block(const double* x, const double* v, doubl
   for (int e = blk * kOgdenLanes; e < e_end; ++e) {
     const int32_t* conn = nodes(e);
     const double* Bm = &Bc_[static_cast<size_t>(e) * npe_ * 3];
-    double* fe = &force_[static_cast<size_t>(e) * npe_ * 3];
+    double* fe = fout + static_cast<size_t>(e - blk * kOgdenLanes) * npe_ * 3;
     for (int k = 0; k < npe_ * 3; ++k) fe[k] = 0.0;
     const double V0 = V0_[e];
 
@@ -1051,32 +1093,63 @@ double SolidBatch::bytes_per_element() const {
   };
   const double total = b(element_) + b(conn_) + b(V0_) + b(B0_) + b(w_) + b(Bc_) + b(hX_) +
                        b(hgk_) + b(prony_h_) + b(S_prev_) + b(E_prev_) + b(Sm_prev_) +
-                       b(Em_prev_) + b(force_) + b(eint_) + b(ehg_) + b(strain_) + b(dt_) +
-                       b(point_ratio_) + b(dt_scale_) + b(fail_) + b(sigma_) + b(unit_result_);
+                       b(Em_prev_) + b(force_) + b(corner_off_) + b(row_count_) +
+                       b(group_row0_) + b(row_node_) + b(row_f_) + b(eint_) + b(ehg_) +
+                       b(strain_) + b(dt_) + b(point_ratio_) + b(dt_scale_) + b(fail_) +
+                       b(sigma_) + b(unit_result_);
   return total / ne;
 }
 
-int SolidBatch::work_units() const { return (size() + kOgdenLanes - 1) / kOgdenLanes; }
+int SolidBatch::work_units() const { return static_cast<int>(unit_result_.size()); }
 
 void SolidBatch::begin_pass(double dt) { prony_f_ = prony_factors(mat_, dt); }
 
 void SolidBatch::compute_unit(const double* x, const double* v, double dt, int u) {
-  if (form_ == SolidFormulation::Hex1Point)
-    compute_hex1_block(x, v, dt, u);
-  else
-    compute_selective_block(x, v, dt, u);
+  // The unit's element forces go to a buffer first ([element][npe][3], 24 kB: L1/L2); once
+  // all its blocks are done each node row is summed from its corners in element order, in
+  // registers (adding into the rows element by element instead waited on store-to-load
+  // forwarding: consecutive elements share nodes).
+  alignas(64) double buf[kGroupElements * 24];
+  const int e0 = u * kGroupElements, e1 = std::min(size(), e0 + kGroupElements);
+  const int nf = 3 * npe_;
+  for (int blk = e0 / kOgdenLanes; blk * kOgdenLanes < e1; ++blk) {
+    double* fout = buf + static_cast<size_t>(blk * kOgdenLanes - e0) * nf;
+    if (form_ == SolidFormulation::Hex1Point)
+      compute_hex1_block(x, v, dt, blk, fout);
+    else
+      compute_selective_block(x, v, dt, blk, fout);
+  }
+  // a failed element contributes nothing
+  for (int e = e0; e < e1; ++e)
+    if (fail_[e] != 0) std::fill_n(buf + static_cast<size_t>(e - e0) * nf, nf, 0.0);
+  {
+    const int r0 = group_row0_[u], r1 = group_row0_[u + 1];
+    const uint16_t* off = &corner_off_[static_cast<size_t>(e0) * npe_];
+    double* f = &row_f_[3 * static_cast<size_t>(r0)];
+    for (int r = r0; r < r1; ++r, f += 3) {
+      double f0 = 0.0, f1 = 0.0, f2 = 0.0;
+      for (const uint16_t* end = off + row_count_[r]; off < end; ++off) {
+        const double* p = buf + *off;
+        f0 += p[0];
+        f1 += p[1];
+        f2 += p[2];
+      }
+      f[0] = f0;
+      f[1] = f1;
+      f[2] = f2;
+    }
+  }
+  if (!force_.empty())
+    std::memcpy(&force_[static_cast<size_t>(e0) * nf], buf, sizeof(double) * nf * (e1 - e0));
   // The unit's share of the pass reductions (end_pass combines the units in order, so the
   // result is that of one loop over the elements, on any number of threads).
   SolidPassResult r;
-  const int e1 = std::min(size(), (u + 1) * kOgdenLanes);
-  for (int e = u * kOgdenLanes; e < e1; ++e) {
+  for (int e = e0; e < e1; ++e) {
     if (fail_[e] != 0) {
       if (r.failed < 0) {
         r.failed = e;
         r.failed_nan = fail_[e] == 2;
       }
-      double* fe = &force_[static_cast<size_t>(e) * npe_ * 3];
-      for (int k = 0; k < npe_ * 3; ++k) fe[k] = 0.0;  // failed elements contribute nothing
       continue;
     }
     const double dte = dt_scale_.empty() ? dt_[e] : dt_[e] * dt_scale_[e];

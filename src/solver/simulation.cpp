@@ -69,9 +69,10 @@ struct Simulation::Impl {
   std::vector<std::pair<int32_t, int32_t>> solid_loc;  // Model::solids -> (batch, local)
   mutable std::vector<Simulation::ElementPeak> peaks;  // element_peaks() of cycle peaks_cycle
   mutable int64_t peaks_cycle = -1;
-  // Node gather table: for node i, entries [ptr[i], ptr[i+1]) point at the force rows (3
-  // doubles) of its elements in the batches' and the discrete set's force buffers (allocated
-  // once, in their constructors); summed in this fixed order.
+  // Node gather table: for node i, entries [ptr[i], ptr[i+1]) point at its force rows (3
+  // doubles): one per solid force group that touches it (batch order, group order), then one
+  // per discrete-element end (the discrete set's force buffer); all allocated once, in the
+  // constructors, and summed in this fixed order.
   std::vector<int64_t> gather_ptr;
   std::vector<const double*> gather_src;
 
@@ -175,16 +176,14 @@ void Simulation::Impl::build() {
 
   if (!model.discretes.empty()) discretes = std::make_unique<DiscreteSet>(model, X);
 
-  // Lumped masses and the gather table (node -> element corners, in batch/element order; the
-  // discrete elements come last, as source number batches.size()).
+  // Lumped masses and the gather table (node -> the force-group rows of the batches, in
+  // batch/group order; the discrete-element ends come last).
   std::vector<int64_t> count(nn + 1, 0);
-  for (const SolidBatch& B : batches)
+  for (const SolidBatch& B : batches) {
     for (int e = 0; e < B.size(); ++e)
-      for (int k = 0; k < B.nodes_per_element(); ++k) {
-        const int32_t n = B.nodes(e)[k];
-        mass[n] += B.node_mass(e);
-        ++count[n + 1];
-      }
+      for (int k = 0; k < B.nodes_per_element(); ++k) mass[B.nodes(e)[k]] += B.node_mass(e);
+    for (int r = 0; r < B.force_rows(); ++r) ++count[B.force_row_node(r) + 1];
+  }
   for (const PointMass& pm : model.point_masses) mass[pm.node] += pm.mass;
   if (discretes)
     for (int e = 0; e < discretes->size(); ++e)
@@ -193,15 +192,8 @@ void Simulation::Impl::build() {
   for (int i = 0; i < nn; ++i) gather_ptr[i + 1] = gather_ptr[i] + count[i + 1];
   gather_src.resize(gather_ptr[nn]);
   std::vector<int64_t> fill(gather_ptr.begin(), gather_ptr.end() - 1);
-  for (size_t b = 0; b < batches.size(); ++b) {
-    const SolidBatch& B = batches[b];
-    const int npe = B.nodes_per_element();
-    for (int e = 0; e < B.size(); ++e)
-      for (int k = 0; k < npe; ++k) {
-        const int32_t n = B.nodes(e)[k];
-        gather_src[fill[n]++] = B.forces() + (static_cast<int64_t>(e) * npe + k) * 3;
-      }
-  }
+  for (const SolidBatch& B : batches)
+    for (int r = 0; r < B.force_rows(); ++r) gather_src[fill[B.force_row_node(r)]++] = B.force_row(r);
   if (discretes)
     for (int e = 0; e < discretes->size(); ++e)
       for (int k = 0; k < 2; ++k) {
@@ -375,6 +367,9 @@ double Simulation::Impl::force_pass(double dt_hist) {
   int32_t dt_discrete = -1;
   for (SolidBatch& B : batches) B.begin_pass(dt_hist);
   const int nu = static_cast<int>(units.size());
+  // (the units are force groups of up to 128 elements; which thread computes a unit changes
+  // no number. schedule(dynamic) balances better but costs locality: 40^3 block 187 -> 218 ns;
+  // a static split by estimated cost instead of unit count gained nothing measurable)
 #pragma omp parallel for schedule(static) if (solid_count >= kParallelSolids)
   for (int u = 0; u < nu; ++u)
     batches[units[u].first].compute_unit(x.data(), v_half.data(), dt_hist, units[u].second);
@@ -650,7 +645,8 @@ void Simulation::step() {
   // 4. Element forces, assembly, accelerations a^{n+1} and the next stable step.
   s.dt_next = s.force_pass(dt);
 
-  // 5. Velocity estimate at t^{n+1} for outputs and the kinetic energy.
+  // 5. Velocity estimate at t^{n+1} for outputs and the kinetic energy. (Folding this loop into
+  //    the assembly's pass over the nodes measured 1 % slower on the 40^3 block.)
 #pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
   for (int k = 0; k < n3; ++k)
     s.v_now[k] = s.dof_kind[k] == kFree ? s.v_half[k] + 0.5 * dt * s.a[k] : s.v_half[k];

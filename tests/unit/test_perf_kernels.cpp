@@ -155,6 +155,7 @@ TEST(Hex1Blocks, BlockPositionDoesNotChangeResults) {
   const double mu = 1e5;
   OgdenParams p = one_term(mu, 2.0);
   SolidBatchInit init;
+  init.keep_element_forces = true;
   init.form = SolidFormulation::Hex1Point;
   init.mat = p;
   init.hg.ihq = 4;
@@ -194,7 +195,7 @@ TEST(Hex1Blocks, BlockPositionDoesNotChangeResults) {
       EXPECT_NEAR(s[c], ref[c], 1e-10 * norm6(ref)) << "e " << e;
       EXPECT_EQ(s[c], b.cauchy_stress(0, x.data())[c]) << "e " << e;
     }
-    for (int k = 0; k < 24; ++k) EXPECT_EQ(b.forces()[24 * e + k], b.forces()[k]) << "e " << e;
+    for (int k = 0; k < 24; ++k) EXPECT_EQ(b.element_forces()[24 * e + k], b.element_forces()[k]) << "e " << e;
     EXPECT_EQ(b.hourglass_energy(e), b.hourglass_energy(0));
   }
 }
@@ -232,6 +233,7 @@ TEST(Hex1Blocks, OneAndTwoThreadsBitwiseIdenticalAboveParallelThreshold) {
   p.G[0] = 40000; p.beta[0] = 100;
   p.G[1] = 10000; p.beta[1] = 1e4;
   SolidBatchInit init;
+  init.keep_element_forces = true;
   init.form = SolidFormulation::Hex1Point;
   init.mat = p;
   init.hg.ihq = 4;
@@ -254,7 +256,9 @@ TEST(Hex1Blocks, OneAndTwoThreadsBitwiseIdenticalAboveParallelThreshold) {
     const SolidPassResult r = b.compute(x.data(), v.data(), 1e-6);  // history non-zero now
     ASSERT_EQ(r.failed, -1);
     dt[t] = r.dt_min;
-    f[t].assign(b.forces(), b.forces() + 24 * b.size());
+    f[t].assign(b.element_forces(), b.element_forces() + 24 * b.size());
+    for (int k = 0; k < b.force_rows(); ++k)  // and the node rows the solver reads
+      f[t].insert(f[t].end(), b.force_row(k), b.force_row(k) + 3);
     for (int e = 0; e < b.size(); ++e)
       for (double s : b.cauchy_stress(e, x.data())) sig[t].push_back(s);
   }

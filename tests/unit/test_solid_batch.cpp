@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -139,6 +140,7 @@ SolidBatchInit make_init(SolidFormulation form, const OgdenParams& mat, const Me
   in.hg.qm = qm;
   in.conn = m.conn;
   for (size_t e = 0; e < m.conn.size(); ++e) in.element.push_back(static_cast<int32_t>(e));
+  in.keep_element_forces = true;
   return in;
 }
 
@@ -249,12 +251,58 @@ Vector3d assembled(const SolidBatch& b, int node) {
   Vector3d f = Vector3d::Zero();
   for (int e = 0; e < b.size(); ++e)
     for (int a = 0; a < b.nodes_per_element(); ++a)
-      if (b.nodes(e)[a] == node) f += Vector3d(b.forces() + (e * b.nodes_per_element() + a) * 3);
+      if (b.nodes(e)[a] == node) f += Vector3d(b.element_forces() + (e * b.nodes_per_element() + a) * 3);
   return f;
 }
 
 std::vector<double> element_forces(const SolidBatch& b) {
-  return std::vector<double>(b.forces(), b.forces() + b.size() * b.nodes_per_element() * 3);
+  return std::vector<double>(b.element_forces(),
+                             b.element_forces() + b.size() * b.nodes_per_element() * 3);
+}
+
+// The solver reads the force-group rows: per group of kGroupElements consecutive elements, one
+// row per node it touches (in order of first appearance) holding the sum of the group's
+// element forces on that node, added in element order from 0.0. The same additions here, so
+// equal bit for bit; and the rows of all groups add up to each node's total.
+void expect_rows_are_group_sums(const SolidBatch& b, const std::string& what) {
+  const int npe = b.nodes_per_element();
+  const double* fe = b.element_forces();
+  int r = 0;
+  int32_t nmax = 0;
+  for (int e = 0; e < b.size(); ++e)
+    for (int a = 0; a < npe; ++a) nmax = std::max(nmax, b.nodes(e)[a]);
+  std::vector<double> total(3 * (static_cast<size_t>(nmax) + 1), 0.0), rows_total(total.size(), 0.0);
+  for (int g0 = 0; g0 < b.size(); g0 += SolidBatch::kGroupElements) {
+    const int g1 = std::min(b.size(), g0 + SolidBatch::kGroupElements);
+    std::vector<int32_t> order;
+    std::vector<std::array<double, 3>> sum;
+    for (int e = g0; e < g1; ++e)
+      for (int a = 0; a < npe; ++a) {
+        const int32_t n = b.nodes(e)[a];
+        const auto it = std::find(order.begin(), order.end(), n);
+        const size_t k = static_cast<size_t>(it - order.begin());
+        if (it == order.end()) {
+          order.push_back(n);
+          sum.push_back({0.0, 0.0, 0.0});
+        }
+        for (int d = 0; d < 3; ++d) {
+          sum[k][d] += fe[(static_cast<size_t>(e) * npe + a) * 3 + d];
+          total[3 * n + d] += fe[(static_cast<size_t>(e) * npe + a) * 3 + d];
+        }
+      }
+    for (size_t k = 0; k < order.size(); ++k, ++r) {
+      ASSERT_LT(r, b.force_rows()) << what;
+      EXPECT_EQ(b.force_row_node(r), order[k]) << what << " row " << r;
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(b.force_row(r)[d], sum[k][d]) << what << " row " << r;
+    }
+  }
+  EXPECT_EQ(r, b.force_rows()) << what;
+  b.add_node_forces(rows_total.data());
+  double fmax = 0;
+  for (double f : total) fmax = std::max(fmax, std::abs(f));
+  ASSERT_GT(fmax, 0.0) << what;
+  for (size_t k = 0; k < total.size(); ++k)
+    ASSERT_NEAR(rows_total[k], total[k], 1e-13 * fmax) << what << " dof " << k;
 }
 
 struct FormCase {
@@ -780,7 +828,8 @@ TEST(SolidBatch, FailureReportsLowestElement) {
       EXPECT_FALSE(r.failed_nan);
       if (r.failed >= 0) {  // a failed element contributes no force and reports no stress
         const size_t nf = static_cast<size_t>(b.nodes_per_element()) * 3;
-        for (size_t k = 0; k < nf; ++k) EXPECT_EQ(b.forces()[r.failed * nf + k], 0.0) << fc.name;
+        for (size_t k = 0; k < nf; ++k) EXPECT_EQ(b.element_forces()[r.failed * nf + k], 0.0) << fc.name;
+        expect_rows_are_group_sums(b, fc.name);  // and it is left out of the node rows
         if (fc.form == SolidFormulation::Hex1Point)
           for (double s : b.cauchy_stress(r.failed, x.data())) EXPECT_EQ(s, 0.0) << fc.name;
       }
@@ -820,6 +869,10 @@ TEST(SolidBatch, ThreadCountDoesNotChangeResults) {
       const SolidPassResult r = b.compute(x.data(), v.data(), 1e-5);
       ASSERT_EQ(r.failed, -1);
       f[t] = element_forces(b);
+      expect_rows_are_group_sums(b, fc.name);
+      ASSERT_GE(b.force_rows(), 8);  // 1000 (2000) elements: several groups
+      for (int k = 0; k < b.force_rows(); ++k)
+        f[t].insert(f[t].end(), b.force_row(k), b.force_row(k) + 3);
       dt[t] = r.dt_min;
     }
     omp_set_num_threads(omp_get_num_procs());

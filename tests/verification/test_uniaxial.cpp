@@ -56,9 +56,8 @@ double pulled_face_reaction(const SimRun& r, const Mesh& m, int elform) {
     if (in.element.empty()) continue;
     neckdyn::SolidBatch B(in, X.data());
     B.compute(r.sim->x().data(), vzero.data(), 0.0);
-    for (int e = 0; e < B.size(); ++e)
-      for (int a = 0; a < B.nodes_per_element(); ++a)
-        if (pulled[B.nodes(e)[a]]) fx += B.forces()[(static_cast<size_t>(e) * B.nodes_per_element() + a) * 3];
+    for (int r = 0; r < B.force_rows(); ++r)  // the batch's node-force rows, as the solver sums them
+      if (pulled[B.force_row_node(r)]) fx += B.force_row(r)[0];
   }
   return -fx;  // the elements pull the face back; the reaction is the applied force
 }

@@ -1,8 +1,10 @@
 // Solid element batches: one (formulation, material) pair, struct-of-arrays storage, one kernel
 // loop per cycle. Total Lagrangian: F = sum_a x_a (x) B0_a with reference shape-function
 // gradients precomputed; nodal forces f_a = -sum_points w V0 (F S) B0_a (+ hourglass, bulk
-// viscosity). Forces go to a per-element buffer; the solver gathers them per node in a fixed
-// order so results do not depend on the thread count. Equations: docs/theory.md, "Elements".
+// viscosity). Element forces are summed, in element order, into the node-force rows of their
+// force group (a fixed run of consecutive elements and the nodes they touch); the solver sums
+// the rows of each node in a fixed order, so results do not depend on the thread count.
+// Equations: docs/theory.md, "Elements"; the force groups: docs/theory.md, "The cycle".
 #pragma once
 
 #include <array>
@@ -37,6 +39,9 @@ struct SolidBatchInit {
   BulkViscosityParams bv;
   std::vector<int32_t> element;                // index of each element in Model::solids
   std::vector<std::array<int32_t, 8>> conn;    // node indices; wedges use the first 6
+  // Also keep each element's own nodal forces (element_forces()), for tests and checks; the
+  // solver does not need them (it reads the force groups' node rows).
+  bool keep_element_forces = false;
 };
 
 // Result of one force pass.
@@ -73,22 +78,37 @@ class SolidBatch {
   void element_steps(const double* x, std::vector<double>& dt_out) const;
 
   // Forces on the nodes from the elements at positions x (3 per node) and half-step velocities
-  // v, advancing material history over dt (the step that led to x). Writes forces()
-  // and the per-element results below. Threads: OpenMP over elements inside; deterministic.
+  // v, advancing material history over dt (the step that led to x). Writes the node-force
+  // rows and the per-element results below. Threads: OpenMP over the force groups inside;
+  // deterministic.
   SolidPassResult compute(const double* x, const double* v, double dt);
 
   // The same pass in pieces, for one parallel loop over the units of all batches (the solver's
   // neck models have dozens of parts of a few hundred elements each): begin_pass(dt), then
   // compute_unit(u) for every u < work_units() in any order and on any thread, then end_pass()
-  // (serial reductions). A unit is a block of kOgdenLanes elements; an element's numbers do not
-  // depend on which thread computes its unit.
+  // (serial reductions). A unit is one force group: kGroupElements consecutive elements (fewer
+  // at the end of the batch), computed in blocks of kOgdenLanes, whose forces are summed into
+  // the group's own node rows in element order. No two units write the same memory, and an
+  // element's numbers do not depend on which thread computes its unit.
   int work_units() const;
   void begin_pass(double dt);
   void compute_unit(const double* x, const double* v, double dt, int u);
   SolidPassResult end_pass();
 
-  // Element nodal forces of the last compute(): [e][a][3], the force acting ON node a.
-  const double* forces() const { return force_.data(); }
+  static constexpr int kGroupElements = 128;  // elements per force group (16 blocks of 8)
+
+  // Node-force rows of the last compute(): row r holds the summed forces (3 doubles) of the
+  // elements of one force group acting ON node force_row_node(r). Rows are in group order;
+  // a node touched by k groups has k rows. A failed element contributes nothing.
+  int force_rows() const { return static_cast<int>(row_node_.size()); }
+  int32_t force_row_node(int r) const { return row_node_[r]; }
+  const double* force_row(int r) const { return &row_f_[3 * static_cast<size_t>(r)]; }
+  // Adds every row to f (3 doubles per node), in row order.
+  void add_node_forces(double* f) const;
+
+  // Element nodal forces of the last compute(), [e][a][3], the force acting ON node a; only
+  // with SolidBatchInit::keep_element_forces (else empty). Zero for a failed element.
+  const double* element_forces() const { return force_.data(); }
 
   // Per-element results of the last compute().
   double internal_energy(int e) const { return eint_[e]; }    // total internal work (J)
@@ -118,7 +138,13 @@ class SolidBatch {
   std::vector<Sym6> E_prev_;       // [e][pt] Green strain of the last pass (energy and Prony)
   std::vector<Sym6> Sm_prev_;      // [e] selective forms: volumetric + bulk-viscous PK2, mean pt
   std::vector<Sym6> Em_prev_;      // [e] selective forms: Green strain at the mean point
-  std::vector<double> force_;      // [e][npe][3]
+  std::vector<double> force_;      // [e][npe][3] element forces, only if keep_element_forces
+  std::vector<int32_t> group_row0_;  // [group + 1] first row of each force group
+  std::vector<uint16_t> row_count_;  // [row] corners summed into the row
+  std::vector<uint16_t> corner_off_; // [group][row][corner] offset of the corner's force in
+                                     // the unit's buffer, element order within a row
+  std::vector<int32_t> row_node_;  // [row] node of each node-force row
+  std::vector<double> row_f_;      // [row][3] summed element forces of the group on the node
   std::vector<double> eint_, ehg_, strain_;
   std::vector<double> dt_;         // [e] stable step of the last compute()
   std::vector<double> point_ratio_; // [e] max point / mean sum_a |B0_a|^2 (selective forms only)
@@ -129,8 +155,10 @@ class SolidBatch {
   PronyFactors prony_f_{};         // Prony factors of the current pass (begin_pass)
   std::vector<SolidPassResult> unit_result_;  // [unit] its part of the pass reductions
 
-  void compute_hex1_block(const double* x, const double* v, double dt, int blk);
-  void compute_selective_block(const double* x, const double* v, double dt, int blk);
+  // One block of kOgdenLanes elements; their nodal forces to fout ([e - first][npe][3]).
+  void compute_hex1_block(const double* x, const double* v, double dt, int blk, double* fout);
+  void compute_selective_block(const double* x, const double* v, double dt, int blk,
+                               double* fout);
 
  public:
   // Bytes this batch holds per element (all per-element arrays; for docs/performance.md).
