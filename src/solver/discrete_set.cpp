@@ -172,8 +172,21 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
   double dt_min = std::numeric_limits<double>::infinity();
   dt_elem = -1;
   const int ne = size();
-  sum_k_.assign(mass.size(), 0.0);
-  sum_c_.assign(mass.size(), 0.0);
+  // Per-node sums: only the element ends off the rigid bodies can be nonzero; zeroing and
+  // scanning just those (≈ 700 of 34 000 nodes in the CMM) instead of every node.
+  if (free_ends_nodes_ != mass.size() || free_ends_rigids_ != rigids_ || sum_k_.size() != mass.size()) {
+    free_ends_.clear();
+    for (int e = 0; e < ne; ++e)
+      for (const int32_t nd : {n1_[e], n2_[e]})
+        if (!rigids_ || rigids_->body_of(nd) < 0) free_ends_.push_back(nd);
+    std::sort(free_ends_.begin(), free_ends_.end());
+    free_ends_.erase(std::unique(free_ends_.begin(), free_ends_.end()), free_ends_.end());
+    free_ends_nodes_ = mass.size();
+    free_ends_rigids_ = rigids_;
+    sum_k_.assign(mass.size(), 0.0);
+    sum_c_.assign(mass.size(), 0.0);
+  }
+  for (const int32_t nd : free_ends_) sum_k_[nd] = sum_c_[nd] = 0.0;
   const int nb = rigids_ ? rigids_->size() : 0;
   body_k_.assign(nb, {});
   body_c_.assign(nb, {});
@@ -283,7 +296,7 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
       }
     }
   }
-  for (size_t i = 0; i < sum_k_.size(); ++i)
+  for (const int32_t i : free_ends_)
     if (mass[i] > 0.0 && (sum_k_[i] > 0.0 || sum_c_[i] > 0.0)) {
       const double step = discrete::critical_time_step(mass[i], sum_k_[i], sum_c_[i]);
       if (step < dt_min) dt_min = step;  // dt_elem keeps the stiffest single element

@@ -62,6 +62,14 @@ struct Simulation::Impl {
   // neck models have dozens of parts of a few hundred elements, each too small to share alone.
   std::vector<std::pair<int32_t, int32_t>> units;
   int64_t solid_count = 0;
+  // The split of the unit list among the threads of the element pass ([thread + 1] bounds):
+  // contiguous ranges (each thread keeps its elements' data in its cache from cycle to cycle),
+  // balanced from the measured busy time of each thread, so that the last thread,
+  // which computes the discrete elements first, gets fewer units. Which thread computes a unit
+  // changes no number: the split only moves work.
+  std::vector<int> unit_split;
+  std::vector<double> thread_busy;  // [thread] seconds of the last element pass
+  void balance_units();
   std::unique_ptr<DiscreteSet> discretes;  // null when the model has none
   std::unique_ptr<RigidSet> rigids;        // null when the model has none
   std::unique_ptr<JointSet> joints;        // null when the model has none
@@ -367,12 +375,42 @@ double Simulation::Impl::force_pass(double dt_hist) {
   int32_t dt_discrete = -1;
   for (SolidBatch& B : batches) B.begin_pass(dt_hist);
   const int nu = static_cast<int>(units.size());
-  // (the units are force groups of up to 128 elements; which thread computes a unit changes
-  // no number. schedule(dynamic) balances better but costs locality: 40^3 block 187 -> 218 ns;
-  // a static split by estimated cost instead of unit count gained nothing measurable)
-#pragma omp parallel for schedule(static) if (solid_count >= kParallelSolids)
-  for (int u = 0; u < nu; ++u)
-    batches[units[u].first].compute_unit(x.data(), v_half.data(), dt_hist, units[u].second);
+  // Element forces of all units and the discrete elements (which read only x and v and write
+  // only their own arrays). On several threads: one contiguous range of units per thread
+  // (unit_split), the last thread computes the discrete elements first. (The units are force
+  // groups of up to 128 elements. schedule(dynamic) balances too but costs locality: 40^3 block
+  // 187 -> 218 ns on the Zen 1 machine.)
+  double dt_disc = std::numeric_limits<double>::infinity();
+  int32_t de = -1;
+  const int nt_plan = solid_count >= kParallelSolids ? omp_get_max_threads() : 1;
+  if (nt_plan > 1) {
+    if (static_cast<int>(unit_split.size()) != nt_plan + 1) {
+      unit_split.resize(nt_plan + 1);
+      for (int i = 0; i <= nt_plan; ++i) unit_split[i] = static_cast<int>(int64_t{nu} * i / nt_plan);
+      thread_busy.assign(nt_plan, 0.0);
+    }
+    bool planned = true;
+#pragma omp parallel num_threads(nt_plan)
+    {
+      const int nt = omp_get_num_threads(), tid = omp_get_thread_num();
+      const double t0 = omp_get_wtime();
+      if (tid == nt - 1 && discretes) dt_disc = discretes->compute(x.data(), v_half.data(), t, dt_hist, mass, de);
+      int u0 = unit_split[tid], u1 = unit_split[tid + 1];
+      if (nt != nt_plan) {  // a smaller team than asked for: an even split
+        u0 = static_cast<int>(int64_t{nu} * tid / nt);
+        u1 = static_cast<int>(int64_t{nu} * (tid + 1) / nt);
+        if (tid == 0) planned = false;
+      }
+      for (int u = u0; u < u1; ++u)
+        batches[units[u].first].compute_unit(x.data(), v_half.data(), dt_hist, units[u].second);
+      thread_busy[tid] = omp_get_wtime() - t0;
+    }
+    if (planned) balance_units();
+  } else {
+    for (int u = 0; u < nu; ++u)
+      batches[units[u].first].compute_unit(x.data(), v_half.data(), dt_hist, units[u].second);
+    if (discretes) dt_disc = discretes->compute(x.data(), v_half.data(), t, dt_hist, mass, de);
+  }
   for (SolidBatch& B : batches) {
     const SolidPassResult r = B.end_pass();
     if (r.failed >= 0) {
@@ -391,8 +429,7 @@ double Simulation::Impl::force_pass(double dt_hist) {
     }
   }
   if (discretes) {
-    int32_t de = -1;
-    const double d = discretes->compute(x.data(), v_half.data(), t, dt_hist, mass, de);
+    const double d = dt_disc;
     const double* fd = discretes->forces();
     for (int e = 0; e < discretes->size(); ++e)
       if (!std::isfinite(fd[6 * e]) || !std::isfinite(fd[6 * e + 1]) || !std::isfinite(fd[6 * e + 2])) {
@@ -455,6 +492,23 @@ double Simulation::Impl::force_pass(double dt_hist) {
                                   dt, model.termination.dtmin * dt0, where, t));
   }
   return dt;
+}
+
+// Moves each boundary of unit_split towards equal busy times of the two threads beside it:
+// by half the units that would equalise this cycle's times (at the mean time per unit), at
+// most 2 units per cycle (a stall of one thread moves the split only a little).
+void Simulation::Impl::balance_units() {
+  const int nt = static_cast<int>(thread_busy.size());
+  const int nu = unit_split[nt];
+  double total = 0.0;
+  for (int i = 0; i < nt; ++i) total += thread_busy[i];
+  if (!(total > 0.0) || nu < 2 * nt) return;
+  const double per_unit = total / nu;
+  for (int i = 1; i < nt; ++i) {
+    const double even = (thread_busy[i - 1] - thread_busy[i]) / (2.0 * per_unit);  // > 0: i - 1 slower
+    const int move = std::clamp(static_cast<int>(std::lround(0.5 * even)), -2, 2);
+    unit_split[i] = std::clamp(unit_split[i] - move, unit_split[i - 1] + 1, unit_split[i + 1] - 1);
+  }
 }
 
 void Simulation::Impl::assemble_and_accelerate() {

@@ -276,3 +276,55 @@ TEST(Simulation, ElementPassOverManySmallPartsIsThreadCountIndependent) {
   for (size_t k = 0; k < xa.size(); ++k) max_dx = std::max(max_dx, std::fabs(xa[k] - m.node_x[k / 3][k % 3]));
   EXPECT_GT(max_dx, 1e-6);
 }
+
+// On several threads the last thread computes the discrete elements before its share of the
+// solid units, and the split of the units among the threads moves from cycle to cycle with the
+// measured busy times. Neither may change a number: the three-part block with 40 springs and
+// dampers across it (a stiff and a soft spring law, so their steps differ), on 1, 2 and 3
+// threads, must give bitwise identical positions, velocities, steps and spring forces.
+TEST(Simulation, DiscretesBesideTheElementPassAreThreadCountIndependent) {
+  std::string deck = three_part_block();
+  deck.resize(deck.size() - std::string("*END\n").size());
+  deck += "*PART\nsprings\n4,4,4\n*SECTION_DISCRETE\n4,0\n0.0,0.0\n*MAT_SPRING_ELASTIC\n4,50.0\n"
+          "*PART\ndampers\n5,5,5\n*SECTION_DISCRETE\n5,0\n0.0,0.0\n*MAT_DAMPER_VISCOUS\n5,0.002\n"
+          "*ELEMENT_DISCRETE\n";
+  const int nnodes = 17 * 11 * 9;
+  for (int e = 0; e < 40; ++e) {
+    const int n1 = 1 + (37 * e) % nnodes, n2 = 1 + (37 * e + 611) % nnodes;
+    deck += std::to_string(1000 + e) + "," + (e % 2 == 0 ? "4" : "5") + "," + std::to_string(n1) + "," +
+            std::to_string(n2) + "\n";
+  }
+  deck += "*END\n";
+  const neckdyn::Model m = model_of("three_parts_springs", deck);
+  ASSERT_EQ(m.solids.size(), 1280u);
+  ASSERT_EQ(m.discretes.size(), 40u);
+  struct Run {
+    std::vector<double> x, v, dts, forces;
+  };
+  auto run = [&](int threads) {
+    neckdyn::SimulationOptions o;
+    o.threads = threads;
+    neckdyn::Simulation sim(m, o);
+    Run r;
+    for (int i = 0; i < 60; ++i) {
+      sim.step();
+      r.dts.push_back(sim.dt());
+    }
+    r.x = sim.x();
+    r.v = sim.v();
+    for (int e = 0; e < 40; ++e) r.forces.push_back(sim.discrete_result(e).force);
+    return r;
+  };
+  const Run a = run(1);
+  for (int threads : {2, 3}) {
+    const Run b = run(threads);
+    EXPECT_TRUE(b.dts == a.dts) << threads << " threads";
+    EXPECT_TRUE(b.x == a.x) << threads << " threads";
+    EXPECT_TRUE(b.v == a.v) << threads << " threads";
+    EXPECT_TRUE(b.forces == a.forces) << threads << " threads";
+  }
+  // the springs carry load
+  double max_f = 0.0;
+  for (double f : a.forces) max_f = std::max(max_f, std::fabs(f));
+  EXPECT_GT(max_f, 1e-6);
+}
