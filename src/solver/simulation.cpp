@@ -522,9 +522,13 @@ void Simulation::Impl::assemble_and_accelerate() {
       f[1] += fe[1];
       f[2] += fe[2];
     }
+    // the three quotients f_d / m in one vector division (the same IEEE quotients as three
+    // scalar divisions, a third of the divider's time)
+    typedef double Div4 __attribute__((vector_size(32)));
+    const Div4 q = Div4{f[0], f[1], f[2], 0.0} / mass[i];
     for (int d = 0; d < 3; ++d) {
       force[3 * i + d] = f[d];
-      a[3 * i + d] = dof_kind[3 * i + d] == kFree ? f[d] / mass[i] : 0.0;
+      a[3 * i + d] = dof_kind[3 * i + d] == kFree ? q[d] : 0.0;
     }
   }
 }
