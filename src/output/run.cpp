@@ -226,16 +226,16 @@ int check_deck_command(const RunConfig& cfg) {
     } else
       std::printf("initial step: %.6g\n", sim.initial_dt());
     const double cycles = model.termination.endtim / sim.initial_dt();
-    // Cost per element-cycle on one core, as measured (docs/performance.md, round 3): one-point
-    // hexa 0.43 us (the whole cycle of the CMM main job per element; the 40^3 block: 0.37 us),
-    // selective-reduced hexa 2.0 us, wedge 1.6 us (bench/); discrete elements and joints are
-    // negligible beside them.
+    // Cost per element-cycle on one core, as measured (docs/performance.md, round 4, Intel Xeon
+    // machine): one-point hexa 0.17 us (the whole cycle of the CMM main job per element; the 40^3
+    // block: 0.14 us), selective-reduced hexa 1.5 us, wedge 1.1 us (bench/); discrete elements
+    // and joints are negligible beside them. (The Zen 1 machine of rounds 1-3: 2.5x these.)
     double per_cycle = 0.0;
     for (const SolidElement& el : model.solids) {
       const Part& part = model.parts[el.part];
       if (part.section < 0 || std::holds_alternative<MatRigid>(model.materials[part.material].data)) continue;
-      if (el.shape == SolidShape::Wedge6) per_cycle += 1.6e-6;
-      else per_cycle += model.sections[part.section].elform == 2 ? 2.0e-6 : 0.43e-6;
+      if (el.shape == SolidShape::Wedge6) per_cycle += 1.1e-6;
+      else per_cycle += model.sections[part.section].elform == 2 ? 1.5e-6 : 0.17e-6;
     }
     const double wall = cycles * per_cycle;
     std::printf("end time: %.6g, estimated cycles: %.0f, estimated wall time: %s (one core)\n",
