@@ -26,6 +26,19 @@ constexpr int kParallelDofs = 30000;
 // The element pass runs on several threads from this many solids (all batches together).
 constexpr int64_t kParallelSolids = 1024;
 
+// Keeps a product rounded to double before it is added (x += dt v as two roundings, not one
+// contracted FMA, which GCC would form at -O3): an empty asm that "changes" the value in its
+// register. Moves no number; costs nothing.
+inline void keep_rounded(double& v) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  asm("" : "+x"(v));
+#elif defined(__GNUC__)
+  asm("" : "+w"(v));
+#else
+  (void)v;
+#endif
+}
+
 // Which dofs of a node are driven by what. 0 free, 1 SPC, 2 prescribed motion.
 enum DofKind : uint8_t { kFree = 0, kSpc = 1, kPrescribed = 2, kRigid = 3 };
 
@@ -49,10 +62,14 @@ struct Simulation::Impl {
   int nn = 0;
 
   // Node state, 3 per node. v_half holds v^{n+1/2} after the update of a cycle.
-  std::vector<double> X, x, v_half, v_now, a, mass, mass_phys, force;
+  std::vector<double> X, x, v_half, a, mass, mass_phys, force;
+  // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1} (free dofs), formed when asked for (velocities()):
+  // outputs and energies need it at their intervals, not every cycle.
+  mutable std::vector<double> v_now;
+  mutable int64_t v_now_cycle = 0;  // the cycle v_now belongs to
+  double v_now_dt = 0.0;            // the step of the last cycle (0 before the first)
+  const std::vector<double>& velocities() const;
   std::vector<uint8_t> dof_kind;
-  std::vector<double> dx_prev;  // x^{n+1} - x^n of the step just taken (stored: x += dt v
-                                // written without it is contracted to an FMA, other last bits)
   std::vector<double> v_prev;   // v^{n-1/2} during a cycle, for the external work
   std::vector<double> pm_base;  // per prescribed motion: position when it became active (NaN before)
   std::vector<double> work_chunks;  // external work per chunk of dofs (stage 2)
@@ -119,7 +136,6 @@ void Simulation::Impl::build() {
   a.assign(3 * nn, 0.0);
   mass.assign(nn, 0.0);
   force.assign(3 * nn, 0.0);
-  dx_prev.assign(3 * nn, 0.0);
   v_prev.assign(3 * nn, 0.0);
   dof_kind.assign(3 * nn, kFree);
   pm_base.assign(model.prescribed.size(), std::numeric_limits<double>::quiet_NaN());
@@ -331,7 +347,13 @@ double Simulation::Impl::raise_mass_scaling(SolidBatch& B) {
     for (int k = 0; k < B.nodes_per_element(); ++k) {
       const int32_t i = B.nodes(e)[k];
       if (dof_kind[3 * i] == kRigid) continue;
-      const double* vi = &v_now[3 * i];
+      // v^n (the start of this cycle): v^{n-1/2} + dt/2 a^n on free dofs, as velocities()
+      // formed it at the end of the last cycle (a still holds a^n here: the assembly comes later)
+      double vi[3];
+      for (int d = 0; d < 3; ++d) {
+        const int k = 3 * i + d;
+        vi[d] = dof_kind[k] == kFree ? v_prev[k] + 0.5 * v_now_dt * a[k] : v_prev[k];
+      }
       if (cycles > 0)  // (at the set-up pass the initial kinetic energy already counts it)
         external_work += 0.5 * dm * (vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
       mass[i] += dm;
@@ -533,8 +555,20 @@ void Simulation::Impl::assemble_and_accelerate() {
   }
 }
 
+const std::vector<double>& Simulation::Impl::velocities() const {
+  if (v_now_cycle != cycles) {
+    const int n3 = 3 * nn;
+    const double dt = v_now_dt;
+#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
+    for (int k = 0; k < n3; ++k) v_now[k] = dof_kind[k] == kFree ? v_half[k] + 0.5 * dt * a[k] : v_half[k];
+    v_now_cycle = cycles;
+  }
+  return v_now;
+}
+
 Energies Simulation::Impl::energies() const {
   Energies en;
+  const std::vector<double>& v_now = velocities();
   for (int i = 0; i < nn; ++i) {
     if (dof_kind[3 * i] == kRigid) continue;  // counted with its body
     const double* vi = &v_now[3 * i];
@@ -659,15 +693,15 @@ void Simulation::step() {
     const int k1 = std::min(n3, (ch + 1) * kChunk);
     for (int k = ch * kChunk; k < k1; ++k) {
       if (s.dof_kind[k] == kRigid) {
-        s.dx_prev[k] = 0.0;  // placed by the rigid bodies below
         continue;
       }
       const int i = k / 3;
       const double fext = -s.mass_phys[i] * g[k % 3];
       const double f_action = s.dof_kind[k] == kFree ? fext : s.mass[i] * s.a[k] - s.force[k] + fext;
       w += f_action * dt_avg * 0.5 * (s.v_prev[k] + s.v_half[k]);
-      s.dx_prev[k] = dt * s.v_half[k];
-      s.x[k] += s.dx_prev[k];  // 3. (rigid-body nodes are placed below)
+      double dx = dt * s.v_half[k];
+      keep_rounded(dx);
+      s.x[k] += dx;  // 3. (rigid-body nodes are placed below)
     }
     s.work_chunks[ch] = w;
   }
@@ -703,11 +737,9 @@ void Simulation::step() {
   // 4. Element forces, assembly, accelerations a^{n+1} and the next stable step.
   s.dt_next = s.force_pass(dt);
 
-  // 5. Velocity estimate at t^{n+1} for outputs and the kinetic energy. (Folding this loop into
-  //    the assembly's pass over the nodes measured 1 % slower on the 40^3 block.)
-#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
-  for (int k = 0; k < n3; ++k)
-    s.v_now[k] = s.dof_kind[k] == kFree ? s.v_half[k] + 0.5 * dt * s.a[k] : s.v_half[k];
+  // 5. The velocity estimate at t^{n+1} for outputs and the kinetic energy,
+  //    v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}, is formed when asked for (Impl::velocities()).
+  s.v_now_dt = dt;
 }
 
 bool Simulation::finished() const {
@@ -727,7 +759,7 @@ double Simulation::total_mass() const { return impl_->phys_mass_total; }
 double Simulation::initial_dt() const { return impl_->dt0; }
 int32_t Simulation::initial_dt_element() const { return impl_->dt0_solid; }
 const std::vector<double>& Simulation::x() const { return impl_->x; }
-const std::vector<double>& Simulation::v() const { return impl_->v_now; }
+const std::vector<double>& Simulation::v() const { return impl_->velocities(); }
 const std::vector<double>& Simulation::a() const { return impl_->a; }
 const std::vector<double>& Simulation::mass() const { return impl_->mass; }
 
@@ -815,7 +847,7 @@ std::vector<Simulation::PartResult> Simulation::part_results() const {
       const int npe = B.nodes_per_element();
       const double mn = B.node_mass(e);
       for (int k = 0; k < npe; ++k) {
-        const double* v = &s.v_now[3 * B.nodes(e)[k]];
+        const double* v = &s.velocities()[3 * B.nodes(e)[k]];
         p.kinetic += 0.5 * mn * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       }
       p.mass += mn * npe;

@@ -89,6 +89,13 @@ TEST(Simulation, BodyLoadAcceleratesAFreeBodyDownwards) {
     if (sim.mass()[n] == 0.0) continue;
     EXPECT_NEAR(sim.x()[3 * n + 2] - m.node_x[n][2], -0.5 * 9.81 * t * t, 1e-12) << "node " << m.node_ids[n];
   }
+  // The velocity at t^n, v^{n-1/2} + dt/2 a^n, is formed when asked for: asked for at cycle 50,
+  // then again after 7 cycles it was not, it is -g t at each (exact for constant acceleration).
+  for (int n = 0; n < 8; ++n) EXPECT_NEAR(sim.v()[3 * n + 2], -9.81 * t, 1e-9) << "node " << m.node_ids[n];
+  for (int i = 0; i < 7; ++i) sim.step();
+  const double t2 = sim.time();
+  ASSERT_GT(t2, t);
+  for (int n = 0; n < 8; ++n) EXPECT_NEAR(sim.v()[3 * n + 2], -9.81 * t2, 1e-9) << "node " << m.node_ids[n];
 }
 
 // *SECTION_DISCRETE TDL: two free masses (1 and 2 kg) on a spring (k = 100 N/m), the first moving
