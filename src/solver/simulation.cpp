@@ -643,67 +643,99 @@ void Simulation::step() {
   // 1. Velocities v^{n+1/2} (v^{n-1/2} kept in v_prev): free dofs from a^n; SPC dofs held;
   //    prescribed dofs from their curves (LS-DYNA BIRTH/DEATH: active for BIRTH <= t <= DEATH,
   //    free otherwise).
-#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
-  for (int k = 0; k < n3; ++k) {
-    s.v_prev[k] = s.v_half[k];
-    if (s.dof_kind[k] == kFree) s.v_half[k] += dt_avg * s.a[k];
-    else if (s.dof_kind[k] == kSpc) s.v_half[k] = 0.0;
-  }
-  for (size_t ip = 0; ip < s.model.prescribed.size(); ++ip) {
-    const PrescribedMotionNode& p = s.model.prescribed[ip];
-    const int k = 3 * p.node + (p.dof - 1);
-    const Curve& c = s.model.curves[p.curve];
-    const double v_old = s.v_half[k];
-    if (s.t < p.birth || s.t > p.death) {
-      s.a[k] = s.mass[p.node] > 0.0 ? s.force[k] / s.mass[p.node] : 0.0;
-      s.v_half[k] += dt_avg * s.a[k];
-      continue;
-    }
-    if (p.vad == 0) {
-      s.v_half[k] = p.sf * c.eval(s.t + 0.5 * dt);
-    } else if (p.vad == 1) {
-      s.v_half[k] += dt_avg * p.sf * c.eval(s.t);
-    } else {
-      // Displacement relative to the position at BIRTH: x = X + sf (d(t) - d(birth)).
-      if (std::isnan(s.pm_base[ip])) s.pm_base[ip] = s.x[k];
-      const double target = s.pm_base[ip] + p.sf * (c.eval(t_new) - c.eval(p.birth));
-      s.v_half[k] = (target - s.x[k]) / dt;
-    }
-    s.a[k] = dt_avg > 0.0 ? (s.v_half[k] - v_old) / dt_avg : 0.0;
-  }
-
   // 1b. *SECTION_DISCRETE deflection limits: ends that would pass a limit move on together.
-  if (s.discretes && s.discretes->has_limits())
-    s.dissipated += s.discretes->apply_deflection_limits(s.x.data(), s.v_half.data(), dt, s.mass);
-
   // 2. External work: the external action on each dof at t^n (body load, or for driven dofs
   //    what the constraint supplies, m a^n - f_elements^n) times dt_avg (v^{n-1/2} + v^{n+1/2})/2.
   //    With this form the work equals the kinetic-energy change of the central-difference
   //    update exactly (for a free particle, m (v^{n+1/2} - v^{n-1/2}) = dt_avg F).
-  const double g[3] = {s.body_acceleration(0, s.t), s.body_acceleration(1, s.t),
-                       s.body_acceleration(2, s.t)};
   //    Summed in fixed chunks of dofs, then the chunks in order: the same sum on any number of
   //    threads.
+  // 3. (first part) Positions x^{n+1} = x^n + dt v^{n+1/2} of the deformable dofs.
+  // Without deflection limits, 1 and 2 are one pass over the dofs (the prescribed dofs are
+  // set first: they read only their own dof and x^n); with them, two passes with 1b between.
+  // Either way the same numbers, in the same order.
+  const double g[3] = {s.body_acceleration(0, s.t), s.body_acceleration(1, s.t),
+                       s.body_acceleration(2, s.t)};
+  const bool limits = s.discretes && s.discretes->has_limits();
+  auto prescribed_dofs = [&] {
+    for (size_t ip = 0; ip < s.model.prescribed.size(); ++ip) {
+      const PrescribedMotionNode& p = s.model.prescribed[ip];
+      const int k = 3 * p.node + (p.dof - 1);
+      const Curve& c = s.model.curves[p.curve];
+      const double v_old = s.v_half[k];
+      if (s.t < p.birth || s.t > p.death) {
+        s.a[k] = s.mass[p.node] > 0.0 ? s.force[k] / s.mass[p.node] : 0.0;
+        s.v_half[k] += dt_avg * s.a[k];
+        continue;
+      }
+      if (p.vad == 0) {
+        s.v_half[k] = p.sf * c.eval(s.t + 0.5 * dt);
+      } else if (p.vad == 1) {
+        s.v_half[k] += dt_avg * p.sf * c.eval(s.t);
+      } else {
+        // Displacement relative to the position at BIRTH: x = X + sf (d(t) - d(birth)).
+        if (std::isnan(s.pm_base[ip])) s.pm_base[ip] = s.x[k];
+        const double target = s.pm_base[ip] + p.sf * (c.eval(t_new) - c.eval(p.birth));
+        s.v_half[k] = (target - s.x[k]) / dt;
+      }
+      s.a[k] = dt_avg > 0.0 ? (s.v_half[k] - v_old) / dt_avg : 0.0;
+    }
+  };
+  // stage 2 and the positions for one deformable dof, from v^{n-1/2} = vp, v^{n+1/2} = vn
+  auto work_and_position = [&](int k, double vp, double vn, double& w) {
+    const int i = k / 3;
+    const double fext = -s.mass_phys[i] * g[k % 3];
+    const double f_action = s.dof_kind[k] == kFree ? fext : s.mass[i] * s.a[k] - s.force[k] + fext;
+    w += f_action * dt_avg * 0.5 * (vp + vn);
+    double dx = dt * vn;
+    keep_rounded(dx);
+    s.x[k] += dx;  // (rigid-body nodes are placed below)
+  };
   constexpr int kChunk = 4096;
   const int nchunks = (n3 + kChunk - 1) / kChunk;
   s.work_chunks.assign(nchunks, 0.0);
-#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
-  for (int ch = 0; ch < nchunks; ++ch) {
-    double w = 0.0;
-    const int k1 = std::min(n3, (ch + 1) * kChunk);
-    for (int k = ch * kChunk; k < k1; ++k) {
-      if (s.dof_kind[k] == kRigid) {
-        continue;
-      }
-      const int i = k / 3;
-      const double fext = -s.mass_phys[i] * g[k % 3];
-      const double f_action = s.dof_kind[k] == kFree ? fext : s.mass[i] * s.a[k] - s.force[k] + fext;
-      w += f_action * dt_avg * 0.5 * (s.v_prev[k] + s.v_half[k]);
-      double dx = dt * s.v_half[k];
-      keep_rounded(dx);
-      s.x[k] += dx;  // 3. (rigid-body nodes are placed below)
+  if (!limits) {
+    for (const PrescribedMotionNode& p : s.model.prescribed) {
+      const int k = 3 * p.node + (p.dof - 1);
+      s.v_prev[k] = s.v_half[k];
     }
-    s.work_chunks[ch] = w;
+    prescribed_dofs();
+#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
+    for (int ch = 0; ch < nchunks; ++ch) {
+      double w = 0.0;
+      const int k1 = std::min(n3, (ch + 1) * kChunk);
+      for (int k = ch * kChunk; k < k1; ++k) {
+        const uint8_t kind = s.dof_kind[k];
+        if (kind == kPrescribed) {  // v_prev and v_half set above
+          work_and_position(k, s.v_prev[k], s.v_half[k], w);
+          continue;
+        }
+        const double vp = s.v_half[k];
+        s.v_prev[k] = vp;
+        if (kind == kRigid) continue;
+        const double vn = kind == kFree ? vp + dt_avg * s.a[k] : 0.0;  // else SPC
+        s.v_half[k] = vn;
+        work_and_position(k, vp, vn, w);
+      }
+      s.work_chunks[ch] = w;
+    }
+  } else {
+#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
+    for (int k = 0; k < n3; ++k) {
+      s.v_prev[k] = s.v_half[k];
+      if (s.dof_kind[k] == kFree) s.v_half[k] += dt_avg * s.a[k];
+      else if (s.dof_kind[k] == kSpc) s.v_half[k] = 0.0;
+    }
+    prescribed_dofs();
+    s.dissipated += s.discretes->apply_deflection_limits(s.x.data(), s.v_half.data(), dt, s.mass);
+#pragma omp parallel for schedule(static) if (n3 >= kParallelDofs)
+    for (int ch = 0; ch < nchunks; ++ch) {
+      double w = 0.0;
+      const int k1 = std::min(n3, (ch + 1) * kChunk);
+      for (int k = ch * kChunk; k < k1; ++k)
+        if (s.dof_kind[k] != kRigid) work_and_position(k, s.v_prev[k], s.v_half[k], w);
+      s.work_chunks[ch] = w;
+    }
   }
   double work = 0.0;
   for (double w : s.work_chunks) work += w;
