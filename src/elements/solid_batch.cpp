@@ -1119,9 +1119,26 @@ void SolidBatch::compute_unit(const double* x, const double* v, double dt, int u
     else
       compute_selective_block(x, v, dt, blk, fout);
   }
-  // a failed element contributes nothing
-  for (int e = e0; e < e1; ++e)
-    if (fail_[e] != 0) std::fill_n(buf + static_cast<size_t>(e - e0) * nf, nf, 0.0);
+  // The unit's share of the pass reductions (end_pass combines the units in order, so the
+  // result is that of one loop over the elements, on any number of threads); a failed element
+  // contributes no force.
+  SolidPassResult r;
+  for (int e = e0; e < e1; ++e) {
+    if (fail_[e] != 0) {
+      if (r.failed < 0) {
+        r.failed = e;
+        r.failed_nan = fail_[e] == 2;
+      }
+      std::fill_n(buf + static_cast<size_t>(e - e0) * nf, nf, 0.0);
+      continue;
+    }
+    const double dte = dt_scale_.empty() ? dt_[e] : dt_[e] * dt_scale_[e];
+    if (dte < r.dt_min) {
+      r.dt_min = dte;
+      r.dt_elem = e;
+    }
+  }
+  unit_result_[u] = r;
   {
     const int r0 = group_row0_[u], r1 = group_row0_[u + 1];
     const uint16_t* off = &corner_off_[static_cast<size_t>(e0) * npe_];
@@ -1141,24 +1158,6 @@ void SolidBatch::compute_unit(const double* x, const double* v, double dt, int u
   }
   if (!force_.empty())
     std::memcpy(&force_[static_cast<size_t>(e0) * nf], buf, sizeof(double) * nf * (e1 - e0));
-  // The unit's share of the pass reductions (end_pass combines the units in order, so the
-  // result is that of one loop over the elements, on any number of threads).
-  SolidPassResult r;
-  for (int e = e0; e < e1; ++e) {
-    if (fail_[e] != 0) {
-      if (r.failed < 0) {
-        r.failed = e;
-        r.failed_nan = fail_[e] == 2;
-      }
-      continue;
-    }
-    const double dte = dt_scale_.empty() ? dt_[e] : dt_[e] * dt_scale_[e];
-    if (dte < r.dt_min) {
-      r.dt_min = dte;
-      r.dt_elem = e;
-    }
-  }
-  unit_result_[u] = r;
 }
 
 SolidPassResult SolidBatch::compute(const double* x, const double* v, double dt) {

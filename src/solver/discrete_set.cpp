@@ -94,6 +94,20 @@ DiscreteSet::DiscreteSet(const Model& model, const std::vector<double>& X) {
   rate_.assign(ne, 0.0);
   axial_.assign(ne, 0.0);
   activation_.assign(ne, 0.0);
+  sum_k_.assign(X.size() / 3, 0.0);
+  sum_c_.assign(X.size() / 3, 0.0);
+  find_free_ends();
+}
+
+// Only the element ends off the rigid bodies get per-node sums: compute() zeroes and scans just
+// those (≈ 700 of 34 000 nodes in the CMM) instead of every node.
+void DiscreteSet::find_free_ends() {
+  free_ends_.clear();
+  for (size_t e = 0; e < n1_.size(); ++e)
+    for (const int32_t nd : {n1_[e], n2_[e]})
+      if (!rigids_ || rigids_->body_of(nd) < 0) free_ends_.push_back(nd);
+  std::sort(free_ends_.begin(), free_ends_.end());
+  free_ends_.erase(std::unique(free_ends_.begin(), free_ends_.end()), free_ends_.end());
 }
 
 double DiscreteSet::apply_deflection_limits(const double* x, double* v, double dt,
@@ -144,7 +158,10 @@ double DiscreteSet::apply_deflection_limits(const double* x, double* v, double d
   return removed;
 }
 
-void DiscreteSet::set_rigid_bodies(const RigidSet* rigids) { rigids_ = rigids; }
+void DiscreteSet::set_rigid_bodies(const RigidSet* rigids) {
+  rigids_ = rigids;
+  find_free_ends();
+}
 
 void DiscreteSet::correct_implicit_damping(const RigidSet& rigids, double dt_avg, const double* v,
                                            const double* v_prev) {
@@ -172,20 +189,6 @@ double DiscreteSet::compute(const double* x, const double* v, double t, double d
   double dt_min = std::numeric_limits<double>::infinity();
   dt_elem = -1;
   const int ne = size();
-  // Per-node sums: only the element ends off the rigid bodies can be nonzero; zeroing and
-  // scanning just those (≈ 700 of 34 000 nodes in the CMM) instead of every node.
-  if (free_ends_nodes_ != mass.size() || free_ends_rigids_ != rigids_ || sum_k_.size() != mass.size()) {
-    free_ends_.clear();
-    for (int e = 0; e < ne; ++e)
-      for (const int32_t nd : {n1_[e], n2_[e]})
-        if (!rigids_ || rigids_->body_of(nd) < 0) free_ends_.push_back(nd);
-    std::sort(free_ends_.begin(), free_ends_.end());
-    free_ends_.erase(std::unique(free_ends_.begin(), free_ends_.end()), free_ends_.end());
-    free_ends_nodes_ = mass.size();
-    free_ends_rigids_ = rigids_;
-    sum_k_.assign(mass.size(), 0.0);
-    sum_c_.assign(mass.size(), 0.0);
-  }
   for (const int32_t nd : free_ends_) sum_k_[nd] = sum_c_[nd] = 0.0;
   const int nb = rigids_ ? rigids_->size() : 0;
   body_k_.assign(nb, {});

@@ -77,8 +77,7 @@ class DiscreteSet {
   std::vector<double> sum_k_, sum_c_;             // per deformable node: summed stiffness, damping
   std::vector<int32_t> free_ends_;                // the deformable nodes that are element ends,
                                                   // ascending (the only nonzero sum_k_, sum_c_)
-  const class RigidSet* free_ends_rigids_ = nullptr;  // free_ends_ is for these bodies
-  size_t free_ends_nodes_ = 0;                    // and this many nodes
+  void find_free_ends();                          // free_ends_ for the present rigids_
   std::vector<std::array<double, 21>> body_k_, body_c_;  // per body: packed upper 6 x 6
   std::vector<uint8_t> implicit_;                        // [body] damping integrated implicitly
   std::vector<double> coupled_c_;                        // (6 nb)^2, see coupled_damping()
