@@ -457,9 +457,16 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
     }
   }
 
-  prony_h_.assign(static_cast<size_t>(ne) * npt_ * 6 * std::max(mat_.nprony, 0), 0.0);
-  S_prev_.assign(static_cast<size_t>(ne) * npt_, Sym6{});
-  E_prev_.assign(static_cast<size_t>(ne) * npt_, Sym6{});
+  if (selective) {
+    prony_h_.assign(static_cast<size_t>(ne) * npt_ * 6 * std::max(mat_.nprony, 0), 0.0);
+    S_prev_.assign(static_cast<size_t>(ne) * npt_, Sym6{});
+    E_prev_.assign(static_cast<size_t>(ne) * npt_, Sym6{});
+  } else {  // lane-major per block of kOgdenLanes (the slots past the batch's end stay zero)
+    const size_t slots = static_cast<size_t>((ne + kOgdenLanes - 1) / kOgdenLanes) * kOgdenLanes;
+    prony_h_.assign(slots * 6 * std::max(mat_.nprony, 0), 0.0);
+    S1_.assign(slots * 6, 0.0);
+    E1_.assign(slots * 6, 0.0);
+  }
   if (selective) {
     Sm_prev_.assign(ne, Sym6{});
     Em_prev_.assign(ne, Sym6{});
@@ -537,7 +544,9 @@ Sym6 SolidBatch::cauchy_stress(int e, const double* x) const {
   const double cof2 = F[3] * F[7] - F[4] * F[6];
   const double J = F[0] * cof0 + F[1] * cof1 + F[2] * cof2;
   if (!(J > 0.0) || !std::isfinite(J)) return Sym6{};
-  const Sym6& Sm = S_prev_[e];
+  Sym6 Sm;
+  for (int c = 0; c < 6; ++c)
+    Sm[c] = S1_[(static_cast<size_t>(e / kOgdenLanes) * 6 + c) * kOgdenLanes + e % kOgdenLanes];
   double P[9];
   for (int i = 0; i < 3; ++i) {
     const double f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
@@ -613,7 +622,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   int el[NL];
   for (int l = 0; l < NL; ++l) el[l] = e0 + (l < n ? l : 0);
   // lanes h..h+3 of a per-element array: one load when they are 4 consecutive elements
-  const auto lanes_of = [&](const std::vector<double>& a, int h) {
+  const auto lanes_of = [&](const AlignedVector<double>& a, int h) {
     return h + kLaneW <= n ? lv_load(&a[static_cast<size_t>(e0 + h)])
                            : lv_make(a[el[h]], a[el[h + 1]], a[el[h + 2]], a[el[h + 3]]);
   };
@@ -633,10 +642,9 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   alignas(64) double Jk[NL], Jraw[NL], edk[NL], lbv[NL];
   alignas(64) double Ek[6][NL], Cik[6][NL];
   OgdenLanes lanes;
-  // results, [lane][component] (the element's own layout), written back lane by lane
+  // results of the lanes past the batch's end (not written back) and per-element results of
+  // blocks with a failed or missing lane (written back lane by lane)
   alignas(64) double fo[NL][24];     // nodal forces [a][i] of the lanes past the batch's end
-  alignas(64) double hno[NL][36];    // advanced Prony history [k][c]
-  alignas(64) double Eo[NL][6], Smo[NL][6];
   alignas(64) double worko[NL], ehgo[NL], dto[NL], fino[NL];
   bool direct_half[NL / W];
 
@@ -782,18 +790,17 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   ogden_isochoric_lanes(mat_, lanes);
 
   // ---- stress, forces, hourglass, results ----
+  // this block's Prony history [k][c][lane], PK2 and Green strain [c][lane] of the last pass
+  double* const Hb = prony_h_.data() + static_cast<size_t>(blk) * 6 * np * NL;
+  double* const Sb = &S1_[static_cast<size_t>(blk) * 6 * NL];
+  double* const Eb = &E1_[static_cast<size_t>(blk) * 6 * NL];
   const V K = lv_set(mat_.K), rho = lv_set(mat_.rho);
   for (int h = 0; h < NL; h += W) {
-    const int* eh = el + h;
     const V V0 = lanes_of(V0_, h);
     V Sp[6], Ep[6];
-    {
-      const double* rs[W] = {S_prev_[eh[0]].data(), S_prev_[eh[1]].data(),
-                             S_prev_[eh[2]].data(), S_prev_[eh[3]].data()};
-      lv_rows_to_lanes(rs, 6, Sp);
-      const double* re[W] = {E_prev_[eh[0]].data(), E_prev_[eh[1]].data(),
-                             E_prev_[eh[2]].data(), E_prev_[eh[3]].data()};
-      lv_rows_to_lanes(re, 6, Ep);
+    for (int c = 0; c < 6; ++c) {
+      Sp[c] = lv_load(Sb + c * NL + h);
+      Ep[c] = lv_load(Eb + c * NL + h);
     }
     const V J = lv_load(Jk + h), ed = lv_load(edk + h);
     const V tangent = lv_load(lanes.shear_tangent + h);
@@ -806,10 +813,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     // Prony recursion on the compact history (same arithmetic as prony_advance)
     V hv[36];
     if (np > 0) {
-      const size_t m = 6 * static_cast<size_t>(np);
-      const double* rh[W] = {&prony_h_[eh[0] * m], &prony_h_[eh[1] * m], &prony_h_[eh[2] * m],
-                             &prony_h_[eh[3] * m]};
-      lv_rows_to_lanes(rh, 6 * np, hv);
+      for (int k = 0; k < 6 * np; ++k) hv[k] = lv_load(Hb + k * NL + h);
       for (int k = 0; k < np; ++k) {
         const V decay = lv_set(pf.decay[k]), ramp = lv_set(pf.ramp[k]);
         const V twoG = lv_set(2.0 * mat_.G[k]);
@@ -831,35 +835,42 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     V fin = Sm[0] * 0.0;  // 0: finite
     for (int c = 1; c < 6; ++c) fin += Sm[c] * 0.0;
     lv_store(fino + h, fin);
-    // Results go straight to the batch arrays when the W lanes are W elements that all passed
-    // (the common case), else to the block buffers, written back lane by lane below. Either
-    // way the same numbers: only where they are stored differs.
-    bool direct = h + W <= n;
+    // The lane-major history (Prony terms, strain) advances in the lanes of elements that
+    // passed the J check; of those, the lanes with a finite stress also keep their PK2 (a
+    // select against the old values when not all W lanes did). Lanes past the batch's end
+    // keep their zero slots. The per-element results go straight to the batch arrays when
+    // the W lanes are W elements that all passed (the common case), else to the block
+    // buffers, written back lane by lane below: the same numbers either way.
+    M adv;
     {
       const V Jr = lv_load(Jraw + h);
-      const M good = lv_finite(Jr) & (Jr > zero) & (fin == zero);
-      for (int i = 0; i < W; ++i) direct = direct && good[i] != 0;
+      adv = lv_finite(Jr) & (Jr > zero);
+      for (int i = 0; i < W; ++i)
+        if (h + i >= n) adv[i] = 0;
     }
+    const M good = adv & (fin == zero);
+    bool direct = true;
+    for (int i = 0; i < W; ++i) direct = direct && good[i] != 0;
     direct_half[h / W] = direct;
-    double *rF[W], *rH[W], *rE[W], *rS[W];
-    for (int i = 0; i < W; ++i) {
+    double* rF[W];
+    for (int i = 0; i < W; ++i)
       // forces to the unit's buffer (fout: element e0 + l at 24 l), summed into the group's
       // node rows by compute_unit once the unit is done
       rF[i] = h + i < n ? fout + 24 * (h + i) : fo[h + i];
-      if (direct) {
-        const size_t e = static_cast<size_t>(e0 + h + i);
-        rH[i] = np > 0 ? &prony_h_[e * 6 * np] : nullptr;
-        rE[i] = E_prev_[e].data();
-        rS[i] = S_prev_[e].data();
-      } else {
-        rH[i] = hno[h + i];
-        rE[i] = Eo[h + i];
-        rS[i] = Smo[h + i];
+    if (direct) {
+      for (int k = 0; k < 6 * np; ++k) lv_store(Hb + k * NL + h, hv[k]);
+      for (int c = 0; c < 6; ++c) {
+        lv_store(Eb + c * NL + h, E[c]);  // Prony history has advanced to E
+        lv_store(Sb + c * NL + h, Sm[c]);
+      }
+    } else {
+      for (int k = 0; k < 6 * np; ++k)
+        lv_store(Hb + k * NL + h, lv_sel(adv, hv[k], lv_load(Hb + k * NL + h)));
+      for (int c = 0; c < 6; ++c) {
+        lv_store(Eb + c * NL + h, lv_sel(adv, E[c], Ep[c]));
+        lv_store(Sb + c * NL + h, lv_sel(good, Sm[c], Sp[c]));
       }
     }
-    if (np > 0) lv_lanes_to_rows(hv, 6 * np, rH);
-    lv_lanes_to_rows(E, 6, rE);  // Prony history has advanced to E
-    lv_lanes_to_rows(Sm, 6, rS);
     // trapezoidal work V0 (S_prev + S)/2 : (E - E_prev)
     V work;
     {
@@ -959,15 +970,10 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       fail_[e] = 1;
       continue;
     }
-    for (int k = 0; k < np; ++k)
-      std::memcpy(&prony_h_[(static_cast<size_t>(e) * np + k) * 6], hno[l] + 6 * k,
-                  6 * sizeof(double));
-    std::memcpy(E_prev_[e].data(), Eo[l], sizeof Eo[l]);  // Prony history has advanced to E
     if (!(fino[l] == 0.0)) {
       fail_[e] = 2;
       continue;
     }
-    std::memcpy(S_prev_[e].data(), Smo[l], sizeof Smo[l]);
     eint_[e] += worko[l];
     ehg_[e] = ehgo[l];
     strain_[e] = lanes.log_lambda_max[l];
@@ -1092,8 +1098,8 @@ double SolidBatch::bytes_per_element() const {
     return static_cast<double>(vec.size() * sizeof(typename std::decay_t<decltype(vec)>::value_type));
   };
   const double total = b(element_) + b(conn_) + b(V0_) + b(B0_) + b(w_) + b(Bc_) + b(hX_) +
-                       b(hgk_) + b(prony_h_) + b(S_prev_) + b(E_prev_) + b(Sm_prev_) +
-                       b(Em_prev_) + b(force_) + b(corner_off_) + b(row_count_) +
+                       b(hgk_) + b(prony_h_) + b(S_prev_) + b(E_prev_) + b(S1_) + b(E1_) +
+                       b(Sm_prev_) + b(Em_prev_) + b(force_) + b(corner_off_) + b(row_count_) +
                        b(group_row0_) + b(row_node_) + b(row_f_) + b(eint_) + b(ehg_) +
                        b(strain_) + b(dt_) + b(point_ratio_) + b(dt_scale_) + b(fail_) +
                        b(sigma_) + b(unit_result_);

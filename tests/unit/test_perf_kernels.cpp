@@ -267,3 +267,80 @@ TEST(Hex1Blocks, OneAndTwoThreadsBitwiseIdenticalAboveParallelThreshold) {
   EXPECT_EQ(std::memcmp(sig[0].data(), sig[1].data(), sig[0].size() * sizeof(double)), 0);
   EXPECT_EQ(dt[0], dt[1]);
 }
+
+// A failed element inside a block of the one-point hexa: its lane must keep its Prony history,
+// strain and PK2 of the last good pass (the pass that failed advances nothing), and the other
+// lanes of its vector must advance exactly as in a batch where nothing failed. Eight unit
+// cubes with their own nodes (one block), viscoelastic, three passes; in pass 2 element 2 is
+// inverted (x = diag(1, 1, -0.5) X, J < 0). References: a batch without the inversion (every
+// other element bitwise the same), and for element 2 a batch that ran pass 1 and pass 3 only
+// (the same history, decayed over one step from pass 1's).
+TEST(Hex1Blocks, FailedLaneKeepsItsHistoryAndItsNeighboursAdvance) {
+  OgdenParams p = one_term(1e5, 2.0);
+  p.nprony = 2;
+  p.G[0] = 4e4; p.beta[0] = 100;
+  p.G[1] = 1e4; p.beta[1] = 1e4;
+  SolidBatchInit init;
+  init.keep_element_forces = true;
+  init.form = SolidFormulation::Hex1Point;
+  init.mat = p;
+  init.hg.ihq = 4;
+  init.hg.qm = 0.1;
+  const int ne = 8;
+  const double nat[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                            {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  std::vector<double> X;
+  for (int e = 0; e < ne; ++e) {
+    std::array<int32_t, 8> c{};
+    for (int a = 0; a < 8; ++a) {
+      c[a] = 8 * e + a;
+      for (int d = 0; d < 3; ++d) X.push_back(nat[a][d]);
+    }
+    init.element.push_back(e);
+    init.conn.push_back(c);
+  }
+  // positions of pass k (1..3) for element e: x = F_k,e X (a different F per element)
+  auto F_of = [](int pass, int e) {
+    Matrix3d F = Matrix3d::Identity();
+    F(0, 0) += 0.02 * pass + 0.003 * e;
+    F(1, 2) += 0.01 * pass;
+    F(2, 2) -= 0.015 * pass;
+    return F;
+  };
+  auto positions = [&](int pass, bool invert2) {
+    std::vector<double> x(X.size());
+    for (int e = 0; e < ne; ++e) {
+      Matrix3d F = F_of(pass, e);
+      if (invert2 && e == 2) F = Eigen::Vector3d(1, 1, -0.5).asDiagonal();
+      for (int a = 0; a < 8; ++a) {
+        const Eigen::Vector3d xa = F * Eigen::Vector3d(&X[3 * (8 * e + a)]);
+        for (int d = 0; d < 3; ++d) x[3 * (8 * e + a) + d] = xa(d);
+      }
+    }
+    return x;
+  };
+  const std::vector<double> v(X.size(), 0.0);
+  const double dt = 1e-3;
+  SolidBatch failing(init, X.data()), clean(init, X.data()), skipped(init, X.data());
+  const std::vector<double> x1 = positions(1, false), x2 = positions(2, false),
+                            x2i = positions(2, true), x3 = positions(3, false);
+  for (SolidBatch* b : {&failing, &clean, &skipped}) ASSERT_EQ(b->compute(x1.data(), v.data(), dt).failed, -1);
+  const SolidPassResult r2 = failing.compute(x2i.data(), v.data(), dt);
+  EXPECT_EQ(r2.failed, 2);
+  EXPECT_FALSE(r2.failed_nan);
+  ASSERT_EQ(clean.compute(x2.data(), v.data(), dt).failed, -1);
+  for (SolidBatch* b : {&failing, &clean, &skipped}) ASSERT_EQ(b->compute(x3.data(), v.data(), dt).failed, -1);
+  // the viscous stress is not small: pass 3's stress differs from the elastic one at x3
+  SolidBatch fresh(init, X.data());
+  fresh.compute(x3.data(), v.data(), dt);
+  ASSERT_GT(std::fabs(clean.cauchy_stress(0, x3.data())[0] - fresh.cauchy_stress(0, x3.data())[0]),
+            1e-3 * std::fabs(fresh.cauchy_stress(0, x3.data())[0]));
+  for (int e = 0; e < ne; ++e) {
+    const SolidBatch& ref = e == 2 ? skipped : clean;
+    const Sym6 s = failing.cauchy_stress(e, x3.data()), sr = ref.cauchy_stress(e, x3.data());
+    for (int c = 0; c < 6; ++c) EXPECT_EQ(s[c], sr[c]) << "element " << e << " component " << c;
+    for (int k = 0; k < 24; ++k)
+      EXPECT_EQ(failing.element_forces()[24 * e + k], ref.element_forces()[24 * e + k]) << "element " << e;
+    if (e != 2) EXPECT_EQ(failing.internal_energy(e), clean.internal_energy(e)) << "element " << e;
+  }
+}

@@ -10,11 +10,33 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 #include "neckdyn/materials/ogden.hpp"
 
 namespace neckdyn {
+
+// Allocator of 64-byte aligned storage (a cache line): the one-point hexa loads its lane-major
+// arrays as whole 32-byte vectors, which must not straddle cache lines (a large std::vector
+// from malloc starts 16 bytes past a page boundary).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64)));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const CacheLineAllocator<U>&) const { return false; }
+};
+template <class T>
+using AlignedVector = std::vector<T, CacheLineAllocator<T>>;
 
 enum class SolidFormulation : uint8_t {
   Hex1Point,             // ELFORM 1: one point (mean gradient) + hourglass control
@@ -127,15 +149,18 @@ class SolidBatch {
   int npt_ = 1;   // integration points per element (isochoric part; 1 for Hex1Point)
   std::vector<int32_t> element_;
   std::vector<int32_t> conn_;      // [e][npe] (wedges possibly reordered to positive volume)
-  std::vector<double> V0_;         // reference volume
+  AlignedVector<double> V0_;       // reference volume
   std::vector<double> B0_;         // [e][pt][npe][3] reference gradients (selective forms only)
   std::vector<double> w_;          // [e][pt] weight * reference Jacobian (selective forms only)
   std::vector<double> Bc_;         // [e][npe][3] mean (one-point) reference gradients
   std::vector<double> hX_;         // [e][4][3] h_alpha . X (Hex1Point only): gamma from Bc_
-  std::vector<double> hgk_;        // [e] stiffness k (IHQ 4-6) or QM rho V0^(2/3)/4 (IHQ 1-3)
-  std::vector<double> prony_h_;    // [e][pt][nprony][6] Prony history, only the terms used
-  std::vector<Sym6> S_prev_;       // [e][pt] PK2 of the last pass at each point, for energy
-  std::vector<Sym6> E_prev_;       // [e][pt] Green strain of the last pass (energy and Prony)
+  AlignedVector<double> hgk_;      // [e] stiffness k (IHQ 4-6) or QM rho V0^(2/3)/4 (IHQ 1-3)
+  // Prony history, only the terms used: selective forms [e][pt][nprony][6]; the one-point hexa
+  // lane-major per block of kOgdenLanes elements, [block][nprony][6][lane] (no transposes)
+  AlignedVector<double> prony_h_;
+  std::vector<Sym6> S_prev_;       // selective forms: [e][pt] PK2 of the last pass, for energy
+  std::vector<Sym6> E_prev_;       // selective forms: [e][pt] Green strain of the last pass
+  AlignedVector<double> S1_, E1_;  // one-point hexa: the same, [block][6][lane]
   std::vector<Sym6> Sm_prev_;      // [e] selective forms: volumetric + bulk-viscous PK2, mean pt
   std::vector<Sym6> Em_prev_;      // [e] selective forms: Green strain at the mean point
   std::vector<double> force_;      // [e][npe][3] element forces, only if keep_element_forces
@@ -145,8 +170,8 @@ class SolidBatch {
                                      // the unit's buffer, element order within a row
   std::vector<int32_t> row_node_;  // [row] node of each node-force row
   std::vector<double> row_f_;      // [row][3] summed element forces of the group on the node
-  std::vector<double> eint_, ehg_, strain_;
-  std::vector<double> dt_;         // [e] stable step of the last compute()
+  AlignedVector<double> eint_, ehg_, strain_;  // [e], loaded 4 at a time by the one-point hexa
+  AlignedVector<double> dt_;       // [e] stable step of the last compute()
   std::vector<double> point_ratio_; // [e] max point / mean sum_a |B0_a|^2 (selective forms only)
   std::vector<double> dt_scale_;   // [e] sqrt(mass-scaling factor); empty: no scaling
   std::vector<uint8_t> fail_;      // [e] 0 ok, 1 J <= 0, 2 non-finite
