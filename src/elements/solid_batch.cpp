@@ -457,6 +457,24 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
     }
   }
 
+  if (!selective) {
+    // The one-point hexa's mean gradients and h.X lane-major per block, [block][k][lane]; the
+    // slots past the batch's end repeat the last block's first element (as its gathers do).
+    const int nblk = (ne + kOgdenLanes - 1) / kOgdenLanes;
+    AlignedVector<double> B(static_cast<size_t>(nblk) * 24 * kOgdenLanes),
+        H(static_cast<size_t>(nblk) * 12 * kOgdenLanes);
+    for (int blk = 0; blk < nblk; ++blk)
+      for (int l = 0; l < kOgdenLanes; ++l) {
+        const int e = blk * kOgdenLanes + l < ne ? blk * kOgdenLanes + l : blk * kOgdenLanes;
+        for (int k = 0; k < 24; ++k)
+          B[(static_cast<size_t>(blk) * 24 + k) * kOgdenLanes + l] = Bc_[static_cast<size_t>(e) * 24 + k];
+        for (int k = 0; k < 12; ++k)
+          H[(static_cast<size_t>(blk) * 12 + k) * kOgdenLanes + l] = hX_[static_cast<size_t>(e) * 12 + k];
+      }
+    Bc_.swap(B);
+    hX_.swap(H);
+  }
+
   if (selective) {
     prony_h_.assign(static_cast<size_t>(ne) * npt_ * 6 * std::max(mat_.nprony, 0), 0.0);
     S_prev_.assign(static_cast<size_t>(ne) * npt_, Sym6{});
@@ -530,7 +548,8 @@ Sym6 SolidBatch::cauchy_stress(int e, const double* x) const {
   // F as the kernel forms it (positions relative to node 1, the same order of operations),
   // then sigma = P F^T / J with P = F S, S the PK2 of the last pass.
   const int32_t* cn = nodes(e);
-  const double* B = &Bc_[static_cast<size_t>(e) * 24];
+  double B[24];
+  mean_gradients(e, B);
   const double* y1 = x + 3 * static_cast<size_t>(cn[0]);
   double F[9] = {};
   for (int a = 1; a < 8; ++a) {
@@ -564,6 +583,15 @@ Sym6 SolidBatch::cauchy_stress(int e, const double* x) const {
 
 // ==== stable steps at rest =================================================================
 
+void SolidBatch::mean_gradients(int e, double* B) const {
+  if (form_ != SolidFormulation::Hex1Point) {
+    std::memcpy(B, &Bc_[static_cast<size_t>(e) * npe_ * 3], sizeof(double) * npe_ * 3);
+    return;
+  }
+  const double* p = &Bc_[static_cast<size_t>(e / kOgdenLanes) * 24 * kOgdenLanes + e % kOgdenLanes];
+  for (int k = 0; k < 24; ++k) B[k] = p[k * kOgdenLanes];
+}
+
 void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) const {
   const int ne = size();
   dt_out.assign(ne, 0.0);
@@ -572,7 +600,9 @@ void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) con
   for (int e = 0; e < ne; ++e) {
     double xe[kMaxNodes][3];
     gather(x, nodes(e), npe_, xe);
-    const Mat3 Fm = gradient(npe_, xe, &Bc_[static_cast<size_t>(e) * npe_ * 3]);
+    double Bm[kMaxNodes * 3];
+    mean_gradients(e, Bm);
+    const Mat3 Fm = gradient(npe_, xe, Bm);
     const double Jm = Fm.determinant();
     if (!(Jm > 0) || !std::isfinite(Jm)) {
       dt_out[e] = 0.0;  // inverted or non-finite: no stable step
@@ -591,7 +621,7 @@ void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) con
     const double c = wave_speed(mat_, tangent);
     const double l_e =
         characteristic_length(sym_inverse(right_cauchy_green(Fm)),
-                              mean_gradient_G0(npe_, &Bc_[static_cast<size_t>(e) * npe_ * 3]),
+                              mean_gradient_G0(npe_, Bm),
                               selective ? point_ratio_[e] : 1.0, mat_.K, tangent);
     dt_out[e] = stable_step(l_e, c, 0.0, bv_);
   }
@@ -631,9 +661,12 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   if (e0 + NL < ne) {
     const size_t ep = static_cast<size_t>(e0 + NL), m = std::min(NL, ne - e0 - NL);
     prefetch_lines(&conn_[ep * 8], m * 8 * sizeof(int32_t));
-    prefetch_lines(&Bc_[ep * 24], m * 24 * sizeof(double));
-    if (hg_on) prefetch_lines(&hX_[ep * 12], m * 12 * sizeof(double));
+    prefetch_lines(&Bc_[ep * 24], 24 * NL * sizeof(double));  // lane-major: the whole block
+    if (hg_on) prefetch_lines(&hX_[ep * 12], 12 * NL * sizeof(double));
   }
+  // this block's mean gradients [a][j][lane] and h.X [alpha][i][lane] (lane-major)
+  const double* const Bb = &Bc_[static_cast<size_t>(blk) * 24 * NL];
+  const double* const Hx = hg_on ? &hX_[static_cast<size_t>(blk) * 12 * NL] : nullptr;
   // kinematics -> stress stage, [component][lane]
   LaneV Bk[NL / kLaneW][24];         // mean gradients B_a,j, per vector of lanes
   alignas(64) double qk[12][NL];     // hourglass amplitudes q_alpha,d
@@ -653,13 +686,9 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   // ---- gather and kinematics ----
   for (int h = 0; h < NL; h += W) {
     const int32_t* cn[W];
-    const double* rows[W];
-    for (int i = 0; i < W; ++i) {
-      cn[i] = nodes(el[h + i]);
-      rows[i] = &Bc_[static_cast<size_t>(el[h + i]) * 24];
-    }
+    for (int i = 0; i < W; ++i) cn[i] = nodes(el[h + i]);
     V* B = Bk[h / W];
-    lv_rows_to_lanes(rows, 24, B);
+    for (int k = 0; k < 24; ++k) B[k] = lv_load(Bb + k * NL + h);
     // gradients of the nodal positions relative to node 1 (sum_a B_a = 0): exact under a
     // rigid translation, no cancellation of large coordinates
     const size_t n0 = 3 * static_cast<size_t>(cn[0][0]), n1 = 3 * static_cast<size_t>(cn[1][0]),
@@ -706,12 +735,8 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     // (h_alpha . X) . B_a: q_alpha = h_alpha . y - (grad y) (h_alpha . X), grad y = F
     // (stiffness, y = x) or Fdot (viscous, y = v)
     if (hg_on) {
-      const double* rx[W] = {&hX_[static_cast<size_t>(el[h]) * 12],
-                             &hX_[static_cast<size_t>(el[h + 1]) * 12],
-                             &hX_[static_cast<size_t>(el[h + 2]) * 12],
-                             &hX_[static_cast<size_t>(el[h + 3]) * 12]};
       V hx[12];
-      lv_rows_to_lanes(rx, 12, hx);
+      for (int k = 0; k < 12; ++k) hx[k] = lv_load(Hx + k * NL + h);
       const V* G = hg_stiff ? F : L;
       for (int al = 0; al < 4; ++al)
         for (int d = 0; d < 3; ++d) {

@@ -152,8 +152,10 @@ class SolidBatch {
   AlignedVector<double> V0_;       // reference volume
   std::vector<double> B0_;         // [e][pt][npe][3] reference gradients (selective forms only)
   std::vector<double> w_;          // [e][pt] weight * reference Jacobian (selective forms only)
-  std::vector<double> Bc_;         // [e][npe][3] mean (one-point) reference gradients
-  std::vector<double> hX_;         // [e][4][3] h_alpha . X (Hex1Point only): gamma from Bc_
+  // mean (one-point) reference gradients: selective forms [e][npe][3]; the one-point hexa
+  // lane-major [block][8][3][lane] (mean_gradients() gives an element's)
+  AlignedVector<double> Bc_;
+  AlignedVector<double> hX_;       // Hex1Point only: h_alpha . X [block][4][3][lane]: gamma from Bc_
   AlignedVector<double> hgk_;      // [e] stiffness k (IHQ 4-6) or QM rho V0^(2/3)/4 (IHQ 1-3)
   // Prony history, only the terms used: selective forms [e][pt][nprony][6]; the one-point hexa
   // lane-major per block of kOgdenLanes elements, [block][nprony][6][lane] (no transposes)
@@ -181,6 +183,8 @@ class SolidBatch {
   std::vector<SolidPassResult> unit_result_;  // [unit] its part of the pass reductions
 
   // One block of kOgdenLanes elements; their nodal forces to fout ([e - first][npe][3]).
+  // Element e's mean reference gradients [a][3] (either layout).
+  void mean_gradients(int e, double* B) const;
   void compute_hex1_block(const double* x, const double* v, double dt, int blk, double* fout);
   void compute_selective_block(const double* x, const double* v, double dt, int blk,
                                double* fout);
