@@ -33,6 +33,25 @@ OgdenParams one_term(double mu, double alpha) {
   return p;
 }
 
+// Two Prony terms: G = 40 / 10 kPa, beta = 100 / 1e4 1/s.
+void add_two_prony_terms(OgdenParams& p) {
+  p.nprony = 2;
+  p.G[0] = 40000; p.beta[0] = 100;
+  p.G[1] = 10000; p.beta[1] = 1e4;
+}
+
+// The one-point hexa of these tests: stiffness hourglass control (IHQ 4, QM 0.1), element
+// forces kept.
+SolidBatchInit hex1_init(const OgdenParams& p) {
+  SolidBatchInit init;
+  init.keep_element_forces = true;
+  init.form = SolidFormulation::Hex1Point;
+  init.mat = p;
+  init.hg.ihq = 4;
+  init.hg.qm = 0.1;
+  return init;
+}
+
 Matrix3d random_rotation(std::mt19937& gen) {
   std::normal_distribution<double> n(0.0, 1.0);
   Eigen::Quaterniond q(n(gen), n(gen), n(gen), n(gen));
@@ -154,12 +173,7 @@ TEST(OgdenLanes, LanesAreIndependentAndMatchClosedForm) {
 TEST(Hex1Blocks, BlockPositionDoesNotChangeResults) {
   const double mu = 1e5;
   OgdenParams p = one_term(mu, 2.0);
-  SolidBatchInit init;
-  init.keep_element_forces = true;
-  init.form = SolidFormulation::Hex1Point;
-  init.mat = p;
-  init.hg.ihq = 4;
-  init.hg.qm = 0.1;
+  SolidBatchInit init = hex1_init(p);
   init.bv.q1 = init.bv.q2 = 0.0;
   const int ne = 11;
   const double nat[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
@@ -229,15 +243,8 @@ TEST(Hex1Blocks, OneAndTwoThreadsBitwiseIdenticalAboveParallelThreshold) {
   p.mu[1] = 172000; p.alpha[1] = 0.5;
   p.G0 = 214858;
   p.K = 100 * p.G0;
-  p.nprony = 2;
-  p.G[0] = 40000; p.beta[0] = 100;
-  p.G[1] = 10000; p.beta[1] = 1e4;
-  SolidBatchInit init;
-  init.keep_element_forces = true;
-  init.form = SolidFormulation::Hex1Point;
-  init.mat = p;
-  init.hg.ihq = 4;
-  init.hg.qm = 0.1;
+  add_two_prony_terms(p);
+  SolidBatchInit init = hex1_init(p);
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
@@ -277,15 +284,8 @@ TEST(Hex1Blocks, OneAndTwoThreadsBitwiseIdenticalAboveParallelThreshold) {
 // (the same history, decayed over one step from pass 1's).
 TEST(Hex1Blocks, FailedLaneKeepsItsHistoryAndItsNeighboursAdvance) {
   OgdenParams p = one_term(1e5, 2.0);
-  p.nprony = 2;
-  p.G[0] = 4e4; p.beta[0] = 100;
-  p.G[1] = 1e4; p.beta[1] = 1e4;
-  SolidBatchInit init;
-  init.keep_element_forces = true;
-  init.form = SolidFormulation::Hex1Point;
-  init.mat = p;
-  init.hg.ihq = 4;
-  init.hg.qm = 0.1;
+  add_two_prony_terms(p);
+  SolidBatchInit init = hex1_init(p);
   const int ne = 8;
   const double nat[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
                             {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
