@@ -871,6 +871,7 @@ Simulation::RigidBodyResult Simulation::rigid_body_result(int b) const {
 std::vector<Simulation::PartResult> Simulation::part_results() const {
   const Impl& s = *impl_;
   std::vector<PartResult> out(s.model.parts.size());
+  const std::vector<double>& v_now = s.velocities();
   for (const SolidBatch& B : s.batches)
     for (int e = 0; e < B.size(); ++e) {
       PartResult& p = out[s.model.solids[B.model_element(e)].part];
@@ -879,7 +880,7 @@ std::vector<Simulation::PartResult> Simulation::part_results() const {
       const int npe = B.nodes_per_element();
       const double mn = B.node_mass(e);
       for (int k = 0; k < npe; ++k) {
-        const double* v = &s.velocities()[3 * B.nodes(e)[k]];
+        const double* v = &v_now[3 * B.nodes(e)[k]];
         p.kinetic += 0.5 * mn * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       }
       p.mass += mn * npe;
