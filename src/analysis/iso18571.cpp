@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "neckdyn/errors.hpp"
+
 namespace neckdyn::analysis {
 
 namespace {
@@ -183,7 +185,7 @@ std::vector<std::pair<std::size_t, std::size_t>> dtw_path(const std::vector<doub
       case 1: --i; break;
       case 2: --j; break;
       case 3: --i; --j; break;
-      default: throw std::logic_error("dtw_path: broken back-tracking");
+      default: NECKDYN_ASSERT(false, "dtw_path: broken back-tracking");
     }
     path.emplace_back(i, j);
   }

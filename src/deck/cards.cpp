@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "neckdyn/errors.hpp"
+
 namespace neckdyn::deck {
 
 std::string upper_case(std::string_view s) {
@@ -55,9 +57,10 @@ std::vector<std::string> ParameterTable::unused_overrides() const {
 
 // ---------------------------------------------------------------------------------------------
 const FieldValue& Card::value(std::string_view field) const {
-  for (size_t i = 0; i < spec_->size(); ++i)
-    if ((*spec_)[i].name == field) return values_[i];
-  throw std::logic_error(fmt::format("card has no field {}", field));
+  size_t i = 0;
+  while (i < spec_->size() && (*spec_)[i].name != field) ++i;
+  NECKDYN_ASSERT(i < spec_->size(), fmt::format("card has no field {}", field));
+  return values_[i];
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "neckdyn/errors.hpp"
+
 namespace neckdyn::rigid {
 
 Matrix3d skew(const Vector3d& a) {
@@ -251,8 +253,7 @@ Vector3d node_velocity(const RigidState& s, const Vector3d& r_b) {
 
 void place_nodes(const RigidState& s, std::span<const Vector3d> r_b, std::span<Vector3d> x,
                  std::span<Vector3d> v) {
-  if (x.size() != r_b.size() || v.size() != r_b.size())
-    throw std::invalid_argument("place_nodes: span sizes differ");
+  NECKDYN_ASSERT(x.size() == r_b.size() && v.size() == r_b.size(), "place_nodes: span sizes differ");
   for (std::size_t i = 0; i < r_b.size(); ++i) {
     const Vector3d r = s.R * r_b[i];
     x[i] = s.x + r;
@@ -261,7 +262,7 @@ void place_nodes(const RigidState& s, std::span<const Vector3d> r_b, std::span<V
 }
 
 Wrench gather(const Vector3d& centre, std::span<const Vector3d> x, std::span<const Vector3d> f) {
-  if (x.size() != f.size()) throw std::invalid_argument("gather: span sizes differ");
+  NECKDYN_ASSERT(x.size() == f.size(), "gather: span sizes differ");
   Wrench w;
   for (std::size_t i = 0; i < x.size(); ++i) {
     w.F += f[i];

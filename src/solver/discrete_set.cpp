@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "neckdyn/solver/simulation.hpp"
+#include "neckdyn/errors.hpp"
 
 namespace neckdyn {
 
@@ -58,6 +58,7 @@ discrete::DiscreteParams law_of(const Model& m, const Material& mat) {
 
 DiscreteSet::DiscreteSet(const Model& model, const std::vector<double>& X) {
   const size_t ne = model.discretes.size();
+  NECKDYN_ASSERT(X.size() == 3 * model.node_x.size(), "DiscreteSet: X must have 3 entries per node");
   law_.reserve(ne);
   state_.assign(ne, {});
   for (const DiscreteElement& el : model.discretes) {

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "neckdyn/solver/simulation.hpp"
+#include "neckdyn/errors.hpp"
 
 namespace neckdyn {
 
@@ -13,10 +13,12 @@ StepLimit SolidBatchForces::finish(const ForceInput& in) {
   const Model& model = *in.model;
   const SolidPassResult r = B_->end_pass();
   if (r.failed >= 0) {
-    const SolidElement& el = model.solids[B_->model_element(r.failed)];
-    throw SolverError(fmt::format("{} in solid element {} (part {}) at t = {:.6g}, cycle {}",
-                                  r.failed_nan ? "non-finite stress (NaN)" : "negative volume", el.id,
-                                  model.parts[el.part].id, in.t, in.cycle));
+    const ElementFailure f{index_, r.failed, B_->model_element(r.failed),
+                           r.failed_nan ? ElementFailureKind::NonFiniteStress : ElementFailureKind::NegativeVolume};
+    const SolidElement& el = model.solids[f.solid];
+    throw SolverError(fmt::format("{} in solid element {} (part {}) at t = {:.6g}, cycle {}", to_string(f.kind),
+                                  el.id, model.parts[el.part].id, in.t, in.cycle),
+                      f);
   }
   return {r.dt_min, r.dt_elem >= 0 ? B_->model_element(r.dt_elem) : -1, -1};
 }

@@ -18,10 +18,11 @@ namespace neckdyn {
 
 // One solid batch: its force groups are the work units of the element pass; its rows are the
 // force groups' node rows (group order). finish() closes the pass and stops the run on a
-// negative volume or a non-finite stress.
+// negative volume or a non-finite stress (SolverError with the ElementFailure).
 class SolidBatchForces final : public ForceProvider {
  public:
-  explicit SolidBatchForces(SolidBatch& batch) : B_(&batch) {}
+  // index: the batch's index in the solver's batch list (ElementFailure::batch).
+  SolidBatchForces(SolidBatch& batch, int32_t index) : B_(&batch), index_(index) {}
   SolidBatch& batch() const { return *B_; }
 
   Route route() const override { return Route::Rows; }
@@ -35,6 +36,7 @@ class SolidBatchForces final : public ForceProvider {
 
  private:
   SolidBatch* B_;
+  int32_t index_;
 };
 
 // The discrete elements: computed whole (beside the solid units in the element pass); two rows

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "neckdyn/materials/discrete.hpp"
-#include "neckdyn/solver/simulation.hpp"
+#include "neckdyn/errors.hpp"
 
 namespace neckdyn {
 

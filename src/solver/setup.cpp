@@ -106,10 +106,14 @@ void Simulation::Impl::build_solid_batches() {
     try {
       batches.emplace_back(inits[b], X.data());
     } catch (const InvalidElementError& e) {
-      const SolidElement& el = model.solids[inits[b].element[e.local_element()]];
+      ElementFailure f = e.failure();
+      f.batch = static_cast<int32_t>(b);
+      f.solid = inits[b].element[f.element];
+      const SolidElement& el = model.solids[f.solid];
       throw SetupError(fmt::format("{}:{}: *ELEMENT_SOLID {} (part {}): negative or zero volume in "
                                    "the reference configuration (check the node order)",
-                                   el.loc.file, el.loc.line, el.id, model.parts[el.part].id));
+                                   el.loc.file, el.loc.line, el.id, model.parts[el.part].id),
+                       f);
     }
     for (int e = 0; e < batches[b].size(); ++e)
       solid_loc[batches[b].model_element(e)] = {static_cast<int32_t>(b), e};
@@ -264,7 +268,7 @@ void Simulation::Impl::build_force_providers() {
     providers.push_back(p.get());
     adapters.push_back(std::move(p));
   };
-  for (SolidBatch& B : batches) add(std::make_unique<SolidBatchForces>(B));
+  for (size_t b = 0; b < batches.size(); ++b) add(std::make_unique<SolidBatchForces>(batches[b], static_cast<int32_t>(b)));
   if (discretes) add(std::make_unique<DiscreteForces>(*discretes));
   body_loads = std::make_unique<BodyLoads>(model);
   providers.push_back(body_loads.get());

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "neckdyn/errors.hpp"
 #include "neckdyn/materials/ogden.hpp"
 
 namespace neckdyn {
@@ -39,18 +40,6 @@ struct CacheLineAllocator {
 };
 template <class T>
 using AlignedVector = std::vector<T, CacheLineAllocator<T>>;
-
-// An element of a batch that cannot be set up (its reference volume is zero or negative). It
-// names the element by its index in SolidBatchInit::element order, for the caller to map to
-// the deck's element id and card.
-class InvalidElementError : public std::invalid_argument {
- public:
-  InvalidElementError(int32_t local, const std::string& what) : std::invalid_argument(what), local_(local) {}
-  int32_t local_element() const { return local_; }
-
- private:
-  int32_t local_;
-};
 
 enum class SolidFormulation : uint8_t {
   Hex1Point,             // ELFORM 1: one point (mean gradient) + hourglass control

@@ -8,13 +8,9 @@
 #include <string>
 #include <string_view>
 
-namespace neckdyn {
+#include "neckdyn/errors.hpp"
 
-// An output that could not be written: the run ends with an error termination (exit code 4).
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace neckdyn {
 
 // A file written in blocks (rows of a table, state blocks of an LS-DYNA ASCII file). commit()
 // flushes and checks the block; when a write of the block failed, the file is cut back to the

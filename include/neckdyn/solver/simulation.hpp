@@ -11,21 +11,10 @@
 #include <vector>
 
 #include "neckdyn/elements/solid_batch.hpp"
+#include "neckdyn/errors.hpp"
 #include "neckdyn/model/model.hpp"
 
 namespace neckdyn {
-
-// A numerical failure during the run (negative Jacobian, NaN, dt below DTMIN): exit code 3.
-class SolverError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Model problems found when the solver is set up (e.g. an inverted element): exit code 2.
-class SetupError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct Energies {
   double kinetic = 0, internal = 0, hourglass = 0, damping = 0, external_work = 0;
