@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <numeric>
 #include <set>
 #include <tuple>
 
@@ -66,13 +65,9 @@ std::string at_text(const SourceLoc& l) { return fmt::format("{}:{}", l.file, l.
 
 class DirectiveReader {
  public:
-  explicit DirectiveReader(DeckState& s) : s_(s), m_(s.model) {
-    // Rigid bodies of *MAT_RIGID parts: parts merged by *CONSTRAINED_RIGID_BODIES form one body.
-    parent_.resize(m_.parts.size());
-    std::iota(parent_.begin(), parent_.end(), 0);
-    for (const RigidMerge& rm : m_.rigid_merges)
-      if (rm.lead >= 0 && rm.constrained >= 0) parent_[root(rm.constrained)] = root(rm.lead);
-  }
+  // Rigid bodies of *MAT_RIGID parts: parts merged by *CONSTRAINED_RIGID_BODIES form one body
+  // (DeckState::rigid_groups, made by the resolver).
+  explicit DirectiveReader(DeckState& s) : s_(s), m_(s.model), groups_(*s.rigid_groups) {}
 
   void read(const KeywordBlock& b) {
     const std::vector<Token> t = tokens_of(b.lines.empty() ? std::string(kDirectiveName) + " " + b.options
@@ -284,15 +279,9 @@ class DirectiveReader {
     int column = 0;
   };
 
-  int root(int p) {
-    while (parent_[p] != p) p = parent_[p] = parent_[parent_[p]];
-    return p;
-  }
+  int root(int p) const { return groups_.root(p); }
 
-  bool is_rigid(int p) const {
-    const Part& part = m_.parts[p];
-    return part.material >= 0 && std::holds_alternative<MatRigid>(m_.materials[part.material].data);
-  }
+  bool is_rigid(int p) const { return RigidGroups::is_rigid_part(m_, p); }
 
   // Node `n` belongs to the rigid body of part `p`: a node of an element of one of its parts, or
   // one of their *CONSTRAINED_EXTRA_NODES.
@@ -353,7 +342,7 @@ class DirectiveReader {
 
   DeckState& s_;
   Model& m_;
-  std::vector<int> parent_;
+  const RigidGroups& groups_;
   std::string file_;
   int line_ = 0;
   Single head_, t1_, origin_, occ_, dt_, segment_, corridors_;

@@ -176,10 +176,7 @@ class Resolver {
                                     "material; material {} is {}", part.id, mat.id, mat.keyword));
   }
 
-  bool is_rigid_part(int32_t p) const {
-    return p >= 0 && m_.parts[p].material >= 0 &&
-           std::holds_alternative<MatRigid>(m_.materials[m_.parts[p].material].data);
-  }
+  bool is_rigid_part(int32_t p) const { return p >= 0 && RigidGroups::is_rigid_part(m_, p); }
 
   // The part of `r` must be rigid: false after reporting (nothing when its material is unknown).
   bool require_rigid(const Ref& r, int32_t p, const std::string& why) {
@@ -374,10 +371,10 @@ class Resolver {
 
   // ---------------------------------------------------------------------------------------------
   // Rigid bodies. Body keys: a part index, or parts.size() + a nodal rigid body index; merged
-  // parts are one body (union-find over the keys).
-  int32_t body_root(int32_t k) {
-    while (body_parent_[k] != k) k = body_parent_[k] = body_parent_[body_parent_[k]];
-    return k;
+  // parts are one body (RigidGroups).
+  int32_t body_root(int32_t k) const {
+    const int32_t np = static_cast<int32_t>(m_.parts.size());
+    return k < np ? s_.rigid_groups->root(k) : k;
   }
 
   std::string body_name(int32_t k) const {
@@ -387,19 +384,16 @@ class Resolver {
   }
 
   void resolve_rigid_bodies() {
-    body_parent_.resize(m_.parts.size() + m_.nodal_rigid_bodies.size());
-    for (size_t k = 0; k < body_parent_.size(); ++k) body_parent_[k] = static_cast<int32_t>(k);
-
     const std::string merge_why = "*CONSTRAINED_RIGID_BODIES merges *MAT_RIGID parts";
     for (size_t i = 0; i < m_.rigid_merges.size(); ++i) {
       const PendingMerge& p = s_.merges[i];
       RigidMerge& mg = m_.rigid_merges[i];
       mg.lead = find(p.lead, parts_, m_.parts, "part");
       mg.constrained = find(p.constrained, parts_, m_.parts, "part");
-      const bool lead_ok = require_rigid(p.lead, mg.lead, merge_why);
-      const bool constrained_ok = require_rigid(p.constrained, mg.constrained, merge_why);
-      if (lead_ok && constrained_ok) body_parent_[body_root(mg.constrained)] = body_root(mg.lead);
+      require_rigid(p.lead, mg.lead, merge_why);
+      require_rigid(p.constrained, mg.constrained, merge_why);
     }
+    s_.rigid_groups.emplace(m_);  // the merges of two rigid parts
 
     for (size_t i = 0; i < m_.extra_nodes.size(); ++i) {
       const PendingExtraNodes& p = s_.extra_nodes[i];
@@ -620,7 +614,6 @@ class Resolver {
   IdMap parts_, sections_, materials_, hourglasses_, curves_, node_sets_, part_sets_, solids_,
       discrete_sections_, discretes_, nodal_rigids_, beam_sections_, coordinate_systems_;
   std::unordered_map<int32_t, size_t> spc_of_node_, velocity_of_node_;
-  std::vector<int32_t> body_parent_;  // union-find over rigid body keys
   std::vector<Claim> claims_;
   std::vector<int32_t> rigid_claim_;  // per node: index into claims_, -1 when in no rigid body
 };

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "cards.hpp"
 #include "diagnostics.hpp"
 #include "neckdyn/model/model.hpp"
+#include "neckdyn/model/rigid_groups.hpp"
 
 namespace neckdyn::deck {
 
@@ -158,6 +160,9 @@ struct DeckState {
   std::vector<PendingInertia> inertias;
   std::vector<PendingCurveUse> curve_uses;
   std::vector<PendingMerge> merges;
+  // Which parts form one rigid body: made once the merges are resolved (resolve.cpp), used by
+  // the node claims and the directives.
+  std::optional<RigidGroups> rigid_groups;
   std::vector<PendingExtraNodes> extra_nodes;
   std::vector<PendingNodalRigid> nodal_rigids;
   std::vector<PendingRigidMotion> rigid_motions;

@@ -2,13 +2,13 @@
 
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include "neckdyn/elements/solid_batch.hpp"
-#include "neckdyn/solver/simulation.hpp"
+#include "neckdyn/errors.hpp"
+#include "neckdyn/model/rigid_groups.hpp"
 
 namespace neckdyn {
 
@@ -16,96 +16,105 @@ using Eigen::Vector3d;
 
 namespace {
 
-bool is_rigid_part(const Model& m, int p) {
-  return std::holds_alternative<MatRigid>(m.materials[m.parts[p].material].data);
-}
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 std::string where(const SourceLoc& loc) { return fmt::format("{}:{}", loc.file, loc.line); }
 
 }  // namespace
 
-RigidSet::RigidSet(const Model& model, const std::vector<double>& X, std::vector<double>& node_mass) {
-  const int np = static_cast<int>(model.parts.size());
-  const int nn = static_cast<int>(model.node_x.size());
-  node_body_.assign(nn, -1);
+// What the set-up steps hand on: per part, its *PART_INERTIA and whether it keeps out of the
+// mass of its body; per body, the card that defines it and its mass points.
+struct RigidSet::Build {
+  const Model& model;
+  const RigidGroups groups;
+  const std::vector<double>& X;
+  std::vector<std::string> card;              // [body] where it is defined, for messages
+  std::vector<int> inertia_of_part;           // [part] index into Model::part_inertias, -1
+  std::vector<char> keeps_lead;               // [part] merged with IFLAG = 1
+  std::vector<std::vector<Vector3d>> pts;     // [body] mass points
+  std::vector<std::vector<double>> pms;       // [body] their masses
+  Build(const Model& m, const std::vector<double>& x) : model(m), groups(m), X(x) {}
+  Vector3d point(int32_t n) const { return Vector3d(X[3 * n], X[3 * n + 1], X[3 * n + 2]); }
+};
 
-  // 1. Bodies: rigid parts, merged by *CONSTRAINED_RIGID_BODIES (union-find on part indices),
-  //    then one body per nodal rigid body.
-  std::vector<int> parent(np);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const RigidMerge& mg : model.rigid_merges) {
-    const int a = find_root(parent, mg.lead), b = find_root(parent, mg.constrained);
-    if (a != b) parent[b] = a;
+RigidSet::RigidSet(const Model& model, const std::vector<double>& X, std::vector<double>& node_mass) {
+  NECKDYN_ASSERT(X.size() == 3 * model.node_x.size() && node_mass.size() == model.node_x.size(),
+                 "RigidSet: X and node_mass must have 3 and 1 entries per node");
+  node_body_.assign(model.node_x.size(), -1);
+  Build b(model, X);
+  name_bodies(b);
+  if (ids_.empty()) return;
+  collect_element_points(b);
+  collect_node_points(b, node_mass);
+  make_bodies(b);
+  set_initial_states(b);
+  to_body_coordinates(X, node_mass);
+  collect_constraints(b);
+  const size_t nb = bodies_.size();
+  accel_.assign(nb, Vector3d::Zero());
+  alpha_.assign(nb, Vector3d::Zero());
+  reaction_f_.assign(nb, Vector3d::Zero());
+  reaction_m_.assign(nb, Vector3d::Zero());
+  base_.assign(model.prescribed_rigid.size(), std::numeric_limits<double>::quiet_NaN());
+}
+
+// The bodies (RigidGroups order): ids, names, first parts, defining cards.
+void RigidSet::name_bodies(Build& b) {
+  const Model& model = b.model;
+  for (int body = 0; body < b.groups.part_bodies(); ++body) {
+    const int root = b.groups.lead_part(body);
+    ids_.push_back(model.parts[root].id);
+    names_.push_back(model.parts[root].heading);
+    parts_.push_back(root);
+    b.card.push_back(fmt::format("{}: *PART {}", where(model.parts[root].loc), model.parts[root].id));
   }
-  std::vector<int> body_of_part(np, -1);
-  std::vector<std::string> card_of_body;  // where each body was defined, for error messages
-  for (int p = 0; p < np; ++p) {
-    if (!is_rigid_part(model, p)) continue;
-    const int root = find_root(parent, p);
-    if (body_of_part[root] < 0) {
-      body_of_part[root] = static_cast<int>(ids_.size());
-      ids_.push_back(model.parts[root].id);
-      names_.push_back(model.parts[root].heading);
-      parts_.push_back(root);
-      card_of_body.push_back(fmt::format("{}: *PART {}", where(model.parts[root].loc), model.parts[root].id));
-    }
-    body_of_part[p] = body_of_part[root];
-  }
-  const int n_part_bodies = static_cast<int>(ids_.size());
   for (const NodalRigidBody& nrb : model.nodal_rigid_bodies) {
     ids_.push_back(nrb.id);
     names_.push_back(fmt::format("nodal rigid body {}", nrb.id));
     parts_.push_back(-1);
-    card_of_body.push_back(fmt::format("{}: *CONSTRAINED_NODAL_RIGID_BODY {}", where(nrb.loc), nrb.id));
+    b.card.push_back(fmt::format("{}: *CONSTRAINED_NODAL_RIGID_BODY {}", where(nrb.loc), nrb.id));
   }
-  const int nb = static_cast<int>(ids_.size());
-  if (nb == 0) return;
-  nodes_.assign(nb, {});
+  nodes_.assign(ids_.size(), {});
+}
 
-  auto claim = [&](int32_t node, int b, const SourceLoc& loc) {
-    if (node_body_[node] >= 0 && node_body_[node] != b)
-      throw SetupError(fmt::format("{}: node {} belongs to rigid body {} and to rigid body {}", where(loc),
-                                   model.node_ids[node], ids_[node_body_[node]], ids_[b]));
-    if (node_body_[node] < 0) {
-      node_body_[node] = b;
-      nodes_[b].push_back(node);
-    }
-  };
+// Node `node` belongs to body `body` (the card at `loc` puts it there); a node of two bodies is
+// an error.
+void RigidSet::claim(const Model& model, int32_t node, int body, const SourceLoc& loc) {
+  if (node_body_[node] >= 0 && node_body_[node] != body)
+    throw SetupError(fmt::format("{}: node {} belongs to rigid body {} and to rigid body {}", where(loc),
+                                 model.node_ids[node], ids_[node_body_[node]], ids_[body]));
+  if (node_body_[node] < 0) {
+    node_body_[node] = body;
+    nodes_[body].push_back(node);
+  }
+}
 
-  // 2. Mass points of each body: lumped element masses of its rigid parts (unless *PART_INERTIA
-  //    gives the part's properties), then the nodal masses of its nodes (deformable elements
-  //    attached there and *ELEMENT_MASS), except extra nodes with IFLAG = 0 on a body whose
-  //    *PART_INERTIA already includes them (LS-DYNA semantics).
-  std::vector<std::vector<Vector3d>> pts(nb);
-  std::vector<std::vector<double>> pms(nb);
-  // *CONSTRAINED_RIGID_BODIES IFLAG = 1: the merged body keeps the lead's mass properties, so
-  // the constrained part contributes neither its elements' masses nor its *PART_INERTIA.
-  std::vector<char> keeps_lead(np, 0);
+// The nodes of the rigid parts' solids join their bodies; the elements' lumped masses are mass
+// points of the body, unless *PART_INERTIA gives the part's properties or the part is merged
+// with IFLAG = 1 (the merged body keeps the lead's mass properties, so the constrained part
+// contributes neither its elements' masses nor its *PART_INERTIA).
+void RigidSet::collect_element_points(Build& b) {
+  const Model& model = b.model;
+  const int np = static_cast<int>(model.parts.size());
+  b.pts.assign(ids_.size(), {});
+  b.pms.assign(ids_.size(), {});
+  b.keeps_lead.assign(np, 0);
   for (const RigidMerge& mg : model.rigid_merges)
-    if (mg.iflag == 1) keeps_lead[mg.constrained] = 1;
-  std::vector<int> inertia_of_part(np, -1);
-  for (size_t i = 0; i < model.part_inertias.size(); ++i) inertia_of_part[model.part_inertias[i].part] = static_cast<int>(i);
+    if (mg.iflag == 1) b.keeps_lead[mg.constrained] = 1;
+  b.inertia_of_part.assign(np, -1);
+  for (size_t i = 0; i < model.part_inertias.size(); ++i)
+    b.inertia_of_part[model.part_inertias[i].part] = static_cast<int>(i);
 
-  std::vector<std::vector<std::array<int32_t, 8>>> conn_of_part(np);
-  std::vector<std::vector<SolidShape>> shape_of_part(np);
   std::vector<std::vector<int32_t>> solid_of_part(np);  // Model::solids index of each entry
   for (size_t s = 0; s < model.solids.size(); ++s) {
     const SolidElement& el = model.solids[s];
-    if (body_of_part[el.part] < 0) continue;
-    const int b = body_of_part[el.part];
+    const int body = b.groups.body_of_part(el.part);
+    if (body < 0) continue;
     const int npe = el.shape == SolidShape::Hex8 ? 8 : 6;
-    for (int k = 0; k < npe; ++k) claim(el.nodes[k], b, el.loc);
-    conn_of_part[el.part].push_back(el.nodes);
-    shape_of_part[el.part].push_back(el.shape);
+    for (int k = 0; k < npe; ++k) claim(model, el.nodes[k], body, el.loc);
     solid_of_part[el.part].push_back(static_cast<int32_t>(s));
   }
   for (int p = 0; p < np; ++p) {
-    if (body_of_part[p] < 0 || inertia_of_part[p] >= 0 || conn_of_part[p].empty() || keeps_lead[p]) continue;
+    const int body = b.groups.body_of_part(p);
+    if (body < 0 || b.inertia_of_part[p] >= 0 || solid_of_part[p].empty() || b.keeps_lead[p]) continue;
     const MatRigid& mr = std::get<MatRigid>(model.materials[model.parts[p].material].data);
     const MatElastic as_elastic{mr.rho, mr.E, mr.pr};
     // One batch per shape, only for its volumes and lumped masses.
@@ -113,63 +122,78 @@ RigidSet::RigidSet(const Model& model, const std::vector<double>& X, std::vector
       SolidBatchInit init;
       init.form = shape == SolidShape::Hex8 ? SolidFormulation::Hex1Point : SolidFormulation::WedgeSelectiveReduced;
       init.mat = make_elastic_params(as_elastic);
-      for (size_t e = 0; e < conn_of_part[p].size(); ++e)
-        if (shape_of_part[p][e] == shape) {
+      for (size_t e = 0; e < solid_of_part[p].size(); ++e)
+        if (model.solids[solid_of_part[p][e]].shape == shape) {
           init.element.push_back(static_cast<int32_t>(e));
-          init.conn.push_back(conn_of_part[p][e]);
+          init.conn.push_back(model.solids[solid_of_part[p][e]].nodes);
         }
       if (init.conn.empty()) continue;
       std::optional<SolidBatch> made;
       try {
-        made.emplace(init, X.data());
+        made.emplace(init, b.X.data());
       } catch (const InvalidElementError& e) {
-        const SolidElement& el = model.solids[solid_of_part[p][init.element[e.local_element()]]];
+        ElementFailure f = e.failure();
+        f.solid = solid_of_part[p][init.element[f.element]];
+        const SolidElement& el = model.solids[f.solid];
         throw SetupError(fmt::format("{}: *ELEMENT_SOLID {} (rigid part {}): negative or zero volume in the "
                                      "reference configuration (check the node order)",
-                                     where(el.loc), el.id, model.parts[el.part].id));
+                                     where(el.loc), el.id, model.parts[el.part].id),
+                         f);
       }
-      const SolidBatch& batch = *made;
-      for (int e = 0; e < batch.size(); ++e)
-        for (int k = 0; k < batch.nodes_per_element(); ++k) {
-          const int32_t n = batch.nodes(e)[k];
-          pts[body_of_part[p]].emplace_back(X[3 * n], X[3 * n + 1], X[3 * n + 2]);
-          pms[body_of_part[p]].push_back(batch.node_mass(e));
+      for (int e = 0; e < made->size(); ++e)
+        for (int k = 0; k < made->nodes_per_element(); ++k) {
+          b.pts[body].push_back(b.point(made->nodes(e)[k]));
+          b.pms[body].push_back(made->node_mass(e));
         }
     }
   }
-  std::vector<char> skip_node_mass(nn, 0);
+}
+
+// *CONSTRAINED_EXTRA_NODES and the nodal rigid bodies' nodes join their bodies; the nodal masses
+// of each body's nodes (deformable elements attached there and *ELEMENT_MASS) are mass points,
+// except extra nodes with IFLAG = 0 on a body whose *PART_INERTIA already includes them
+// (LS-DYNA semantics).
+void RigidSet::collect_node_points(Build& b, const std::vector<double>& node_mass) {
+  const Model& model = b.model;
+  std::vector<char> skip_node_mass(model.node_x.size(), 0);
   for (const ExtraNodes& en : model.extra_nodes) {
-    const int b = body_of_part[en.part];
+    const int body = b.groups.body_of_part(en.part);
     for (int32_t n : en.nodes) {
-      claim(n, b, en.loc);
-      if (en.iflag == 0 && inertia_of_part[en.part] >= 0) skip_node_mass[n] = 1;
+      claim(model, n, body, en.loc);
+      if (en.iflag == 0 && b.inertia_of_part[en.part] >= 0) skip_node_mass[n] = 1;
     }
   }
   for (size_t i = 0; i < model.nodal_rigid_bodies.size(); ++i)
-    for (int32_t n : model.nodal_rigid_bodies[i].nodes) claim(n, n_part_bodies + static_cast<int>(i), model.nodal_rigid_bodies[i].loc);
+    for (int32_t n : model.nodal_rigid_bodies[i].nodes)
+      claim(model, n, b.groups.nodal_body(static_cast<int32_t>(i)), model.nodal_rigid_bodies[i].loc);
 
-  for (int b = 0; b < nb; ++b)
-    for (int32_t n : nodes_[b]) {
+  for (size_t body = 0; body < nodes_.size(); ++body)
+    for (int32_t n : nodes_[body]) {
       if (skip_node_mass[n] || node_mass[n] <= 0.0) continue;
-      pts[b].emplace_back(X[3 * n], X[3 * n + 1], X[3 * n + 2]);
-      pms[b].push_back(node_mass[n]);
+      b.pts[body].push_back(b.point(n));
+      b.pms[body].push_back(node_mass[n]);
     }
+}
 
-  // 3. Mass properties and the initial state.
+// Mass properties of each body: its mass points, merged with the *PART_INERTIA of its parts.
+void RigidSet::make_bodies(Build& b) {
+  const Model& model = b.model;
+  const int np = static_cast<int>(model.parts.size());
+  const int nb = static_cast<int>(ids_.size());
   bodies_.reserve(nb);
-  for (int b = 0; b < nb; ++b) {
+  for (int body = 0; body < nb; ++body) {
     bool have = false;
-    std::string card = card_of_body[b];  // the *PART_INERTIA when it gives the properties
+    std::string card = b.card[body];  // the *PART_INERTIA when it gives the properties
     rigid::RigidMass mp;
-    if (!pts[b].empty()) {
-      mp = rigid::mass_from_points(pts[b], pms[b]);
+    if (!b.pts[body].empty()) {
+      mp = rigid::mass_from_points(b.pts[body], b.pms[body]);
       have = mp.m > 0.0;
     }
     for (int p = 0; p < np; ++p) {
-      if (body_of_part[p] != b || inertia_of_part[p] < 0 || keeps_lead[p]) continue;
-      const PartInertia& pi = model.part_inertias[inertia_of_part[p]];
+      if (b.groups.body_of_part(p) != body || b.inertia_of_part[p] < 0 || b.keeps_lead[p]) continue;
+      const PartInertia& pi = model.part_inertias[b.inertia_of_part[p]];
       Vector3d c(pi.xc, pi.yc, pi.zc);
-      if (pi.node >= 0) c = Vector3d(X[3 * pi.node], X[3 * pi.node + 1], X[3 * pi.node + 2]);
+      if (pi.node >= 0) c = b.point(pi.node);
       const rigid::RigidMass given =
           rigid::mass_from_part_inertia(pi.tm, c, pi.ixx, pi.ixy, pi.ixz, pi.iyy, pi.iyz, pi.izz);
       mp = have ? rigid::merge(mp, given) : given;
@@ -179,85 +203,97 @@ RigidSet::RigidSet(const Model& model, const std::vector<double>& X, std::vector
     if (!have)
       throw SetupError(fmt::format("{}: rigid body {} ({}) has no mass: give its part elements with density, a "
                                    "*PART_INERTIA, or nodes with mass",
-                                   card, ids_[b], names_[b]));
-    if (nodes_[b].size() < 3 && mp.I.trace() <= 0.0)
+                                   card, ids_[body], names_[body]));
+    if (nodes_[body].size() < 3 && mp.I.trace() <= 0.0)
       throw SetupError(fmt::format("{}: rigid body {} ({}) has no rotational inertia (fewer than 3 nodes and "
                                    "no *PART_INERTIA)",
-                                   card, ids_[b], names_[b]));
+                                   card, ids_[body], names_[body]));
     const std::string problem = rigid::validate(mp);
     if (!problem.empty())
-      throw SetupError(fmt::format("{}: rigid body {} ({}): {}", card, ids_[b], names_[b], problem));
+      throw SetupError(fmt::format("{}: rigid body {} ({}): {}", card, ids_[body], names_[body], problem));
     bodies_.push_back(rigid::make_body(mp));
   }
+}
 
+// The body with id `id`: a body's own id (its first part's, or a nodal rigid body's PID), else
+// the body of the part with that id; -1 when none.
+int RigidSet::body_by_id(const Build& b, int64_t id) const {
+  for (int body = 0; body < size(); ++body)
+    if (ids_[body] == id) return body;
+  for (size_t p = 0; p < b.model.parts.size(); ++p)
+    if (b.model.parts[p].id == id && b.groups.body_of_part(static_cast<int32_t>(p)) >= 0)
+      return b.groups.body_of_part(static_cast<int32_t>(p));
+  return -1;
+}
+
+// Initial velocities (*PART_INERTIA, then *INITIAL_VELOCITY_RIGID_BODY) and the bodies'
+// prescribed motions.
+void RigidSet::set_initial_states(Build& b) {
+  const Model& model = b.model;
+  const int nb = size();
   std::vector<Vector3d> v0(nb, Vector3d::Zero()), w0(nb, Vector3d::Zero());
   for (const PartInertia& pi : model.part_inertias) {
-    const int b = body_of_part[pi.part];
-    v0[b] = Vector3d(pi.v[0], pi.v[1], pi.v[2]);
-    w0[b] = Vector3d(pi.w[0], pi.w[1], pi.w[2]);
+    const int body = b.groups.body_of_part(pi.part);
+    NECKDYN_ASSERT(body >= 0, "a *PART_INERTIA of a part that is not rigid");
+    v0[body] = Vector3d(pi.v[0], pi.v[1], pi.v[2]);
+    w0[body] = Vector3d(pi.w[0], pi.w[1], pi.w[2]);
   }
-  auto body_by_id = [&](int64_t id) {
-    for (int b = 0; b < nb; ++b)
-      if (ids_[b] == id) return b;
-    for (int p = 0; p < np; ++p)
-      if (model.parts[p].id == id && body_of_part[p] >= 0) return body_of_part[p];
-    return -1;
-  };
   for (const InitialVelocityRigid& iv : model.initial_velocities_rigid) {
-    const int b = body_by_id(iv.rigid_id);
-    if (b < 0) throw SetupError(fmt::format("{}: {} is not a rigid body", where(iv.loc), iv.rigid_id));
-    v0[b] = Vector3d(iv.v[0], iv.v[1], iv.v[2]);
-    w0[b] = Vector3d(iv.w[0], iv.w[1], iv.w[2]);
+    const int body = body_by_id(b, iv.rigid_id);
+    if (body < 0) throw SetupError(fmt::format("{}: {} is not a rigid body", where(iv.loc), iv.rigid_id));
+    v0[body] = Vector3d(iv.v[0], iv.v[1], iv.v[2]);
+    w0[body] = Vector3d(iv.w[0], iv.w[1], iv.w[2]);
   }
-  for (int b = 0; b < nb; ++b) states_.push_back(rigid::initial_state(bodies_[b], v0[b], w0[b]));
+  for (int body = 0; body < nb; ++body) states_.push_back(rigid::initial_state(bodies_[body], v0[body], w0[body]));
 
   prescribed_.assign(nb, {});
   for (size_t i = 0; i < model.prescribed_rigid.size(); ++i) {
     const PrescribedMotionRigid& pm = model.prescribed_rigid[i];
-    const int b = pm.part >= 0 ? body_of_part[pm.part] : body_by_id(pm.rigid_id);
-    if (b < 0) throw SetupError(fmt::format("{}: {} is not a rigid body", where(pm.loc), pm.rigid_id));
-    prescribed_[b].push_back(static_cast<int>(i));
+    const int body = pm.part >= 0 ? b.groups.body_of_part(pm.part) : body_by_id(b, pm.rigid_id);
+    if (body < 0) throw SetupError(fmt::format("{}: {} is not a rigid body", where(pm.loc), pm.rigid_id));
+    prescribed_[body].push_back(static_cast<int>(i));
   }
+}
 
-  // 4. Nodes in body coordinates; their masses move into the bodies. For the time step of
-  //    discrete elements a body node gets the body's effective translational mass there,
-  //    1 / (1/m + r^2 / I_min).
-  r_body_.assign(nb, {});
-  for (int b = 0; b < nb; ++b) {
-    const rigid::RigidBody& rb = bodies_[b];
+// Nodes in body coordinates; their masses move into the bodies. For the time step of discrete
+// elements a body node gets the body's effective translational mass there, 1 / (1/m + r^2 / I_min).
+void RigidSet::to_body_coordinates(const std::vector<double>& X, std::vector<double>& node_mass) {
+  r_body_.assign(bodies_.size(), {});
+  for (size_t body = 0; body < bodies_.size(); ++body) {
+    const rigid::RigidBody& rb = bodies_[body];
     const double i_min = rb.Ib.minCoeff();
-    for (int32_t n : nodes_[b]) {
+    for (int32_t n : nodes_[body]) {
       const Vector3d Xn(X[3 * n], X[3 * n + 1], X[3 * n + 2]);
-      r_body_[b].push_back(rigid::body_coordinates(rb, Xn));
+      r_body_[body].push_back(rigid::body_coordinates(rb, Xn));
       const double r2 = (Xn - rb.c0).squaredNorm();
       node_mass[n] = i_min > 0.0 ? 1.0 / (1.0 / rb.m + r2 / i_min) : rb.m;
     }
   }
-  // *MAT_RIGID CMO = 1 constraints, from any part of the body (codes 1 x, 2 y, 3 z, 4 xy, 5 yz,
-  // 6 zx, 7 xyz; CON1 translations, CON2 rotations).
-  constrained_.assign(nb, {});
+}
+
+// *MAT_RIGID CMO = 1 constraints, from any part of the body (codes 1 x, 2 y, 3 z, 4 xy, 5 yz,
+// 6 zx, 7 xyz; CON1 translations, CON2 rotations).
+void RigidSet::collect_constraints(const Build& b) {
+  const Model& model = b.model;
+  constrained_.assign(bodies_.size(), {});
   auto code_axes = [](int code, bool axes[3]) {
     static const bool table[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                                      {1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 1, 1}};
     for (int i = 0; i < 3; ++i) axes[i] = code >= 0 && code <= 7 && table[code][i];
   };
-  for (int p = 0; p < np; ++p) {
-    if (body_of_part[p] < 0) continue;
+  for (size_t p = 0; p < model.parts.size(); ++p) {
+    const int body = b.groups.body_of_part(static_cast<int32_t>(p));
+    if (body < 0) continue;
     const MatRigid& mr = std::get<MatRigid>(model.materials[model.parts[p].material].data);
     if (mr.cmo != 1.0) continue;
     bool t[3], r[3];
     code_axes(mr.con1, t);
     code_axes(mr.con2, r);
     for (int i = 0; i < 3; ++i) {
-      constrained_[body_of_part[p]][i] = constrained_[body_of_part[p]][i] || t[i];
-      constrained_[body_of_part[p]][3 + i] = constrained_[body_of_part[p]][3 + i] || r[i];
+      constrained_[body][i] = constrained_[body][i] || t[i];
+      constrained_[body][3 + i] = constrained_[body][3 + i] || r[i];
     }
   }
-  accel_.assign(nb, Vector3d::Zero());
-  alpha_.assign(nb, Vector3d::Zero());
-  reaction_f_.assign(nb, Vector3d::Zero());
-  reaction_m_.assign(nb, Vector3d::Zero());
-  base_.assign(model.prescribed_rigid.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
 bool RigidSet::free_body(int b) const {

@@ -93,6 +93,18 @@ class RigidSet {
   Eigen::Vector3d reaction_moment(int b) const { return reaction_m_[b]; }
 
  private:
+  // The set-up steps of the constructor, in order (Build: what they hand on).
+  struct Build;
+  void name_bodies(Build& b);
+  void claim(const Model& model, int32_t node, int body, const SourceLoc& loc);
+  void collect_element_points(Build& b);
+  void collect_node_points(Build& b, const std::vector<double>& node_mass);
+  void make_bodies(Build& b);
+  int body_by_id(const Build& b, int64_t id) const;
+  void set_initial_states(Build& b);
+  void to_body_coordinates(const std::vector<double>& X, std::vector<double>& node_mass);
+  void collect_constraints(const Build& b);
+
   void place_body(int b, double* x, double* v) const;  // nodes of body b at its state
 
   std::vector<rigid::RigidBody> bodies_;
