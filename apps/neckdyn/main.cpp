@@ -15,7 +15,7 @@
 #include "neckdyn/analysis/summarize.hpp"
 #include "neckdyn/geometry/commands.hpp"
 #include "neckdyn/neck/builder.hpp"
-#include "neckdyn/output/run.hpp"
+#include "neckdyn/run/run.hpp"
 
 namespace {
 

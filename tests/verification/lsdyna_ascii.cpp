@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "run_folder.hpp"
-#include "neckdyn/output/run.hpp"
+#include "neckdyn/run/run.hpp"
 
 namespace fs = std::filesystem;
 

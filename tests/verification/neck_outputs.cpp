@@ -15,7 +15,7 @@
 
 #include "run_folder.hpp"
 #include "neckdyn/deck/reader.hpp"
-#include "neckdyn/output/run.hpp"
+#include "neckdyn/run/run.hpp"
 
 namespace fs = std::filesystem;
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "neckdyn/output/run.hpp"
+#include "neckdyn/run/run.hpp"
 
 namespace ver {
 

@@ -1,4 +1,4 @@
-#include "neckdyn/output/run.hpp"
+#include "neckdyn/run/run.hpp"
 
 #include <omp.h>
 
@@ -202,196 +202,244 @@ std::string check_out_dir(const RunConfig& cfg) {
   return dir;
 }
 
-}  // namespace
+// One `neckdyn run`: read -> set up -> open the run folder -> loop (simulate and sample the
+// outputs) -> the last outputs -> injury criteria -> run.json and report.html -> exit code.
+class RunDriver {
+ public:
+  explicit RunDriver(const RunConfig& cfg) : cfg_(cfg) {}
 
-int run_deck_command(const RunConfig& cfg) {
-  Model model;
-  if (!load(cfg, model)) {
-    std::fprintf(stderr, "%s\n", kError);
-    return 2;
+  int run() {
+    if (!load(cfg_, model_)) {
+      std::fprintf(stderr, "%s\n", kError);
+      return 2;
+    }
+    try {
+      dir_ = check_out_dir(cfg_);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
+      return 2;
+    }
+    g_stop_signal = 0;
+    install_stop_handlers();
+    rec_.deck = fs::absolute(cfg_.deck).string();
+    rec_.parameters = parameters_json(model_);
+    rec_.threads = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
+    rec_.implicit_damping = !cfg_.explicit_damping;
+    if (const int code = set_up(); code >= 0) return code;
+    if (const int code = open_outputs(); code >= 0) return code;
+    loop();
+    finish_outputs();
+    add_injury();
+    write_record();
+    write_report();
+    if (!cfg_.quiet || exit_code_ != 0)
+      std::fprintf(stderr, "%lld cycles, t = %.6g, wall %.2f s, max |energy error| %.3f%%, outputs in %s\n",
+                   static_cast<long long>(rec_.cycles), rec_.end_time, rec_.wall, 100.0 * rec_.max_energy_error,
+                   dir_.c_str());
+    std::fprintf(stderr, "%s\n", exit_code_ == 0 ? kNormal : kError);
+    return exit_code_;
   }
-  std::string dir;
-  try {
-    dir = check_out_dir(cfg);
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
-    return 2;
+
+ private:
+  // Folder, lock and space reserve.
+  void open_folder() {
+    make_output_folder(dir_);
+    lock_ = std::make_unique<FolderLock>(dir_);
+    reserve_ = std::make_unique<SpaceReserve>(dir_);
   }
-  g_stop_signal = 0;
-  install_stop_handlers();
-  RunRecord rec;
-  rec.deck = fs::absolute(cfg.deck).string();
-  rec.parameters = parameters_json(model);
-  rec.threads = cfg.threads > 0 ? cfg.threads : omp_get_max_threads();
-  rec.implicit_damping = !cfg.explicit_damping;
 
-  // Folder, lock and space reserve; OutputError here: nothing was run (exit 2).
-  std::unique_ptr<FolderLock> lock;
-  std::unique_ptr<SpaceReserve> reserve;
-  auto open_folder = [&]() {
-    make_output_folder(dir);
-    lock = std::make_unique<FolderLock>(dir);
-    reserve = std::make_unique<SpaceReserve>(dir);
-  };
+  // The Simulation; -1 when it is set up, else the exit code (a numerical failure of the first
+  // force pass is recorded in the run folder).
+  int set_up() {
+    try {
+      SimulationOptions so;
+      so.threads = cfg_.threads;
+      so.implicit_body_damping = !cfg_.explicit_damping;
+      sim_ = std::make_unique<Simulation>(model_, so);
+    } catch (const SetupError& e) {
+      std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
+      return 2;
+    } catch (const SolverError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      try {
+        open_folder();
+        rec_.status = "error";
+        rec_.message = e.what();
+        rec_.write(dir_);
+      } catch (const OutputError& oe) {
+        std::fprintf(stderr, "error: %s\n", oe.what());
+      }
+      std::fprintf(stderr, "%s\n", kError);
+      return 3;
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "error: out of memory while setting the model up\n%s\n", kError);
+      return 3;
+    }
+    return -1;
+  }
 
-  std::unique_ptr<Simulation> sim;
-  try {
-    SimulationOptions so;
-    so.threads = cfg.threads;
-    so.implicit_body_damping = !cfg.explicit_damping;
-    sim = std::make_unique<Simulation>(model, so);
-  } catch (const SetupError& e) {
-    std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
-    return 2;
-  } catch (const SolverError& e) {
-    // A numerical failure of the first force pass: the run folder says so.
-    std::fprintf(stderr, "error: %s\n", e.what());
+  // The run folder and its writers; -1 when open, else exit 2 (nothing was run).
+  int open_outputs() {
     try {
       open_folder();
-      rec.status = "error";
-      rec.message = e.what();
-      rec.write(dir);
-    } catch (const OutputError& oe) {
-      std::fprintf(stderr, "error: %s\n", oe.what());
+      rec_.write(dir_);
+      out_ = std::make_unique<RunOutputs>(dir_, *sim_, cfg_.d3plot);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
+      return 2;
     }
-    std::fprintf(stderr, "%s\n", kError);
-    return 3;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "error: out of memory while setting the model up\n%s\n", kError);
-    return 3;
+    return -1;
   }
 
-  std::unique_ptr<RunOutputs> out;
-  try {
-    open_folder();
-    rec.write(dir);
-    out = std::make_unique<RunOutputs>(dir, *sim, cfg.d3plot);
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
-    return 2;
-  }
-
-  const auto start = Clock::now();
-  auto last_progress = start;
-  const double endtim = model.termination.endtim;
-  rec.dt_min = rec.dt_max = sim->initial_dt();
-  int exit_code = 0;
-  bool output_failed = false;
-  auto output_failure = [&](const OutputError& e) {
-    // Free the reserve first: the record below must still fit.
-    reserve->release();
-    output_failed = true;
-    rec.status = "error";
-    rec.message = e.what();
-    exit_code = 4;
+  // An output that could not be written: the reserve is freed first, so that the record still
+  // fits.
+  void output_failure(const OutputError& e) {
+    reserve_->release();
+    output_failed_ = true;
+    rec_.status = "error";
+    rec_.message = e.what();
+    exit_code_ = 4;
     std::fprintf(stderr, "error: %s\n", e.what());
-  };
-  if (!cfg.quiet)
-    std::fprintf(stderr, "neckdyn %s: %s, %zu nodes, %zu solids, %d thread(s), dt0 = %.4g, end time %.4g\n",
-                 NECKDYN_VERSION, cfg.deck.c_str(), model.node_x.size(), model.solids.size(), rec.threads,
-                 sim->initial_dt(), endtim);
-  try {
-    out->sample(*sim);
-    while (!sim->finished() && g_stop_signal == 0) {
-      sim->step();
-      rec.dt_min = std::min(rec.dt_min, sim->dt());
-      rec.dt_max = std::max(rec.dt_max, sim->dt());
-      out->sample(*sim);
-      const auto now = Clock::now();
-      if (!cfg.quiet && std::chrono::duration<double>(now - last_progress).count() > 3.0) {
-        last_progress = now;
-        const double wall = std::chrono::duration<double>(now - start).count();
-        const double frac = endtim > 0 ? sim->time() / endtim : 0.0;
-        const double eta = frac > 0 ? wall * (1.0 - frac) / frac : NAN;
-        std::fprintf(stderr, "cycle %9lld  t %.5e  dt %.3e  %5.1f%%  eta %s  energy error %+.3f%%\n",
-                     static_cast<long long>(sim->cycle()), sim->time(), sim->dt(), 100.0 * frac,
-                     human_seconds(eta).c_str(), 100.0 * sim->energies().energy_error);
+  }
+
+  void fail(const std::string& message) {
+    rec_.status = "error";
+    rec_.message = message;
+    exit_code_ = 3;
+    std::fprintf(stderr, "error: %s\n", message.c_str());
+  }
+
+  void progress(Clock::time_point now) {
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double endtim = model_.termination.endtim;
+    const double frac = endtim > 0 ? sim_->time() / endtim : 0.0;
+    const double eta = frac > 0 ? wall * (1.0 - frac) / frac : NAN;
+    std::fprintf(stderr, "cycle %9lld  t %.5e  dt %.3e  %5.1f%%  eta %s  energy error %+.3f%%\n",
+                 static_cast<long long>(sim_->cycle()), sim_->time(), sim_->dt(), 100.0 * frac,
+                 human_seconds(eta).c_str(), 100.0 * sim_->energies().energy_error);
+  }
+
+  // Cycles until the end time, a signal or a failure; the outputs sample every cycle.
+  void loop() {
+    start_ = Clock::now();
+    auto last_progress = start_;
+    rec_.dt_min = rec_.dt_max = sim_->initial_dt();
+    if (!cfg_.quiet)
+      std::fprintf(stderr, "neckdyn %s: %s, %zu nodes, %zu solids, %d thread(s), dt0 = %.4g, end time %.4g\n",
+                   NECKDYN_VERSION, cfg_.deck.c_str(), model_.node_x.size(), model_.solids.size(), rec_.threads,
+                   sim_->initial_dt(), model_.termination.endtim);
+    try {
+      out_->sample(*sim_);
+      while (!sim_->finished() && g_stop_signal == 0) {
+        sim_->step();
+        rec_.dt_min = std::min(rec_.dt_min, sim_->dt());
+        rec_.dt_max = std::max(rec_.dt_max, sim_->dt());
+        out_->sample(*sim_);
+        const auto now = Clock::now();
+        if (!cfg_.quiet && std::chrono::duration<double>(now - last_progress).count() > 3.0) {
+          last_progress = now;
+          progress(now);
+        }
+      }
+      if (g_stop_signal != 0) {
+        const int sig = g_stop_signal;
+        rec_.status = "interrupted";
+        rec_.message = fmt::format("interrupted by {} at t = {:.6g}, cycle {}", signal_name(sig), sim_->time(),
+                                   static_cast<long long>(sim_->cycle()));
+        exit_code_ = 128 + sig;
+        std::fprintf(stderr, "%s; writing the outputs\n", rec_.message.c_str());
+      } else {
+        rec_.status = "normal";
+      }
+    } catch (const SolverError& e) {
+      fail(e.what());
+    } catch (const OutputError& e) {
+      output_failure(e);
+    } catch (const std::bad_alloc&) {
+      fail(fmt::format("out of memory at t = {:.6g}, cycle {}", sim_->time(), static_cast<long long>(sim_->cycle())));
+    } catch (const std::exception& e) {
+      fail(fmt::format("internal error at t = {:.6g}, cycle {}: {}", sim_->time(),
+                       static_cast<long long>(sim_->cycle()), e.what()));
+    }
+  }
+
+  void fill_record() {
+    rec_.cycles = sim_->cycle();
+    rec_.end_time = sim_->time();
+    rec_.wall = std::chrono::duration<double>(Clock::now() - start_).count();
+    rec_.max_energy_error = out_->max_abs_energy_error();
+    rec_.added_mass = sim_->added_mass();
+    rec_.d3plot_write = out_->d3plot_seconds();
+  }
+
+  // The last outputs, on any ending. After a failed write the record goes first (the space just
+  // freed is for it), then whatever else still fits.
+  void finish_outputs() {
+    if (output_failed_) {
+      fill_record();
+      try {
+        rec_.write(dir_);
+      } catch (const OutputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
       }
     }
-    if (g_stop_signal != 0) {
-      const int sig = g_stop_signal;
-      rec.status = "interrupted";
-      rec.message = fmt::format("interrupted by {} at t = {:.6g}, cycle {}", signal_name(sig), sim->time(),
-                                static_cast<long long>(sim->cycle()));
-      exit_code = 128 + sig;
-      std::fprintf(stderr, "%s; writing the outputs\n", rec.message.c_str());
-    } else {
-      rec.status = "normal";
-    }
-  } catch (const SolverError& e) {
-    rec.status = "error";
-    rec.message = e.what();
-    exit_code = 3;
-    std::fprintf(stderr, "error: %s\n", e.what());
-  } catch (const OutputError& e) {
-    output_failure(e);
-  } catch (const std::bad_alloc&) {
-    rec.status = "error";
-    rec.message = fmt::format("out of memory at t = {:.6g}, cycle {}", sim->time(), static_cast<long long>(sim->cycle()));
-    exit_code = 3;
-    std::fprintf(stderr, "error: %s\n", rec.message.c_str());
-  } catch (const std::exception& e) {
-    rec.status = "error";
-    rec.message = fmt::format("internal error at t = {:.6g}, cycle {}: {}", sim->time(),
-                              static_cast<long long>(sim->cycle()), e.what());
-    exit_code = 3;
-    std::fprintf(stderr, "error: %s\n", rec.message.c_str());
-  }
-  auto fill_record = [&]() {
-    rec.cycles = sim->cycle();
-    rec.end_time = sim->time();
-    rec.wall = std::chrono::duration<double>(Clock::now() - start).count();
-    rec.max_energy_error = out->max_abs_energy_error();
-    rec.added_mass = sim->added_mass();
-    rec.d3plot_write = out->d3plot_seconds();
-  };
-  if (output_failed) {
-    // The record first (the space just freed is for it), then whatever else still fits.
-    fill_record();
     try {
-      rec.write(dir);
+      out_->finish(*sim_);
     } catch (const OutputError& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
+      if (!output_failed_) output_failure(e);
+      else std::fprintf(stderr, "error while writing the last outputs: %s\n", e.what());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error while writing the last outputs: %s\n", e.what());
     }
+    fill_record();
   }
-  try {
-    out->finish(*sim);
-  } catch (const OutputError& e) {
-    if (!output_failed) output_failure(e);
-    else std::fprintf(stderr, "error while writing the last outputs: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error while writing the last outputs: %s\n", e.what());
-  }
-  fill_record();
+
   // Neck injury criteria of the run (docs/injury.md), also for a run that stopped early.
-  if (fs::exists(dir + "/kinematics.csv")) {
+  void add_injury() {
+    if (!fs::exists(dir_ + "/kinematics.csv")) return;
     try {
-      rec.injury = nlohmann::json::parse(analysis::injury_json(dir + "/kinematics.csv").dump());
+      rec_.injury = nlohmann::json::parse(analysis::injury_json(dir_ + "/kinematics.csv").dump());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "warning: no injury criteria in run.json: %s\n", e.what());
     }
   }
-  reserve->release();
-  try {
-    rec.write(dir);
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    if (exit_code == 0) exit_code = 4;
+
+  void write_record() {
+    reserve_->release();
+    try {
+      rec_.write(dir_);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      if (exit_code_ == 0) exit_code_ = 4;
+    }
   }
+
   // report.html of a neck-model run (kinematics.csv), against --corridors or the deck's own; a
   // failure is reported, the run's ending stands.
-  try {
-    analysis::write_run_report(dir, cfg.corridors.empty() ? model.neck.corridors : cfg.corridors);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "warning: no report.html: %s\n", e.what());
+  void write_report() {
+    try {
+      analysis::write_run_report(dir_, cfg_.corridors.empty() ? model_.neck.corridors : cfg_.corridors);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "warning: no report.html: %s\n", e.what());
+    }
   }
-  if (!cfg.quiet || exit_code != 0)
-    std::fprintf(stderr, "%lld cycles, t = %.6g, wall %.2f s, max |energy error| %.3f%%, outputs in %s\n",
-                 static_cast<long long>(rec.cycles), rec.end_time, rec.wall, 100.0 * rec.max_energy_error,
-                 dir.c_str());
-  std::fprintf(stderr, "%s\n", exit_code == 0 ? kNormal : kError);
-  return exit_code;
-}
+
+  const RunConfig& cfg_;
+  Model model_;
+  std::string dir_;
+  RunRecord rec_;
+  std::unique_ptr<FolderLock> lock_;
+  std::unique_ptr<SpaceReserve> reserve_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<RunOutputs> out_;
+  Clock::time_point start_;
+  int exit_code_ = 0;
+  bool output_failed_ = false;
+};
+
+}  // namespace
+
+int run_deck_command(const RunConfig& cfg) { return RunDriver(cfg).run(); }
 
 int check_deck_command(const RunConfig& cfg) {
   Model model;
@@ -429,10 +477,10 @@ int check_deck_command(const RunConfig& cfg) {
     } else
       std::printf("initial step: %.6g\n", sim.initial_dt());
     const double cycles = model.termination.endtim / sim.initial_dt();
-    // Cost per element-cycle on one core, as measured (docs/performance.md, round 4, Intel Xeon
+    // Cost per element-cycle on one core, the figures of docs/performance.md (its Intel Xeon
     // machine): one-point hexa 0.17 us (the whole cycle of the CMM main job per element; the 40^3
     // block: 0.14 us), selective-reduced hexa 1.5 us, wedge 1.1 us (bench/); discrete elements
-    // and joints are negligible beside them. (The Zen 1 machine of rounds 1-3: 2.5x these.)
+    // and joints are negligible beside them.
     double per_cycle = 0.0;
     for (const SolidElement& el : model.solids) {
       const Part& part = model.parts[el.part];

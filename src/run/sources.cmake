@@ -1,0 +1,1 @@
+neckdyn_area(run SOURCES src/run/run.cpp DEPENDS model deck solver output analysis)
