@@ -5,8 +5,11 @@
 #include "neckdyn/output/lsdyna_ascii.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <ctime>
-#include <stdexcept>
+
+#include "neckdyn/model/rigid_groups.hpp"
+#include "neckdyn/output/file.hpp"
 
 namespace neckdyn {
 
@@ -57,39 +60,32 @@ void to_local(const double* R, const double* q, double out[3]) {
   for (int i = 0; i < 3; ++i) out[i] = R[i] * q[0] + R[3 + i] * q[1] + R[6 + i] * q[2];
 }
 
-}  // namespace
-
-void LsdynaAsciiFiles::open(OutputFile& file, const std::string& dir, const char* name, const Simulation& sim) {
+// Opens `file` as DIR/NAME and writes the header. Line 1: a blank and the 72-character title;
+// line 2: the code version and the date, in 10-character fields.
+void open_with_header(OutputFile& file, const std::string& dir, const char* name, const LsdynaAsciiHeader& h) {
   file.open(dir + "/" + name);
   std::FILE* f = file.stream();
-  // Line 1: a blank and the 72-character title; line 2: the code version and the date, in
-  // 10-character fields.
-  std::fprintf(f, " %-72.72s\n", sim.model().title.c_str());
+  std::fprintf(f, " %-72.72s\n", h.title.c_str());
   std::fprintf(f, "                         ls-dyna (version %-10.10s)     date %-10.10s\n",
-               "nd " NECKDYN_VERSION, date_.c_str());
+               "nd " NECKDYN_VERSION, h.date.c_str());
   file.commit();
 }
 
-LsdynaAsciiFiles::LsdynaAsciiFiles(const std::string& dir, const Simulation& sim,
-                                   const std::vector<int32_t>& deforc_elements)
-    : deforc_elements_(deforc_elements) {
-  const std::time_t now = std::time(nullptr);
-  char buf[16] = "";
-  std::tm tm{};
-  if (localtime_r(&now, &tm)) std::strftime(buf, sizeof buf, "%m/%d/%Y", &tm);
-  date_ = buf;
-  const Model& m = sim.model();
-  const OutputRequests& req = m.outputs;
-  if (req.glstat.given) open(glstat_, dir, "glstat", sim);
-  if (req.matsum.given) open(matsum_, dir, "matsum", sim);
-  if (req.nodout.given && !req.history_nodes.empty()) open(nodout_, dir, "nodout", sim);
-  if (req.rbdout.given && sim.rigid_body_count() > 0) open(rbdout_, dir, "rbdout", sim);
-  if (req.deforc.given && !deforc_elements_.empty()) open(deforc_, dir, "deforc", sim);
-}
+class AsciiGlstat final : public RecordForm<GlstatRecord> {
+ public:
+  AsciiGlstat(const std::string& dir, const LsdynaAsciiHeader& h) { open_with_header(file_, dir, "glstat", h); }
+  void write(const GlstatRecord& r) override;
 
-void LsdynaAsciiFiles::glstat(const Simulation& sim, const Energies& e) {
-  if (!glstat_.is_open()) return;
-  std::FILE* f = glstat_.stream();
+ private:
+  OutputFile file_;
+  bool have_e0_ = false;
+  double e0_ = 0.0;  // total energy at the first state
+};
+
+void AsciiGlstat::write(const GlstatRecord& r) {
+  const Simulation& sim = r.sim;
+  const Energies& e = r.energies;
+  std::FILE* f = file_.stream();
   const Model& m = sim.model();
   // The element that limits the step: neckdyn knows the one of the first step only.
   const int32_t es = sim.initial_dt_element();
@@ -120,12 +116,12 @@ void LsdynaAsciiFiles::glstat(const Simulation& sim, const Energies& e) {
     mt += mass[n];
   }
   for (int b = 0; b < sim.rigid_body_count(); ++b) {
-    const Simulation::RigidBodyResult r = sim.rigid_body_result(b);
-    for (int k = 0; k < 3; ++k) p[k] += r.mass * r.v[k];
-    mt += r.mass;
+    const Simulation::RigidBodyResult rb = sim.rigid_body_result(b);
+    for (int k = 0; k < 3; ++k) p[k] += rb.mass * rb.v[k];
+    mt += rb.mass;
   }
   for (double& c : p) c = mt > 0 ? c / mt : 0.0;
-  std::fprintf(f, " time...........................%14.5E\n", sim.time());
+  std::fprintf(f, " time...........................%14.5E\n", r.t);
   std::fprintf(f, " time step......................%14.5E\n", sim.dt());
   std::fprintf(f, " kinetic energy.................%14.5E\n", e.kinetic);
   std::fprintf(f, " internal energy................%14.5E\n", e.internal);
@@ -144,27 +140,30 @@ void LsdynaAsciiFiles::glstat(const Simulation& sim, const Energies& e) {
     std::fprintf(f, "\n\n added mass.....................%14.5E\n", sim.added_mass());
     std::fprintf(f, " percentage increase............%14.5E\n", phys > 0 ? 100.0 * sim.added_mass() / phys : 0.0);
   }
-  glstat_.commit();
+  file_.commit();
 }
 
-void LsdynaAsciiFiles::matsum(const Simulation& sim) {
-  if (!matsum_.is_open()) return;
-  std::FILE* f = matsum_.stream();
+// Rigid parts carry the velocity of the body they move with (RigidGroups, the bodies' order).
+class AsciiMatsum final : public RecordForm<MatsumRecord> {
+ public:
+  AsciiMatsum(const std::string& dir, const Simulation& sim, const LsdynaAsciiHeader& h) : groups_(sim.model()) {
+    open_with_header(file_, dir, "matsum", h);
+  }
+  void write(const MatsumRecord& r) override;
+
+ private:
+  OutputFile file_;
+  RigidGroups groups_;
+};
+
+void AsciiMatsum::write(const MatsumRecord& r) {
+  const Simulation& sim = r.sim;
+  std::FILE* f = file_.stream();
   const Model& m = sim.model();
-  const auto parts = sim.part_results();
-  // Rigid parts: the body they move with (lead parts by id, merged parts through their lead).
-  std::vector<int> body(m.parts.size(), -1);
-  const int nbody = sim.rigid_body_count() - static_cast<int>(m.nodal_rigid_bodies.size());
+  const auto& parts = r.parts;
   std::vector<Simulation::RigidBodyResult> rb(static_cast<size_t>(sim.rigid_body_count()));
   for (int b = 0; b < sim.rigid_body_count(); ++b) rb[b] = sim.rigid_body_result(b);
-  for (int b = 0; b < nbody; ++b) {
-    const int p = m.find_part(rb[b].id);
-    if (p >= 0) body[p] = b;
-  }
-  for (size_t pass = 0; pass < m.rigid_merges.size(); ++pass)
-    for (const RigidMerge& g : m.rigid_merges)
-      if (g.lead >= 0 && g.constrained >= 0 && body[g.lead] >= 0) body[g.constrained] = body[g.lead];
-  std::fprintf(f, "\n\n time =%13.4E\n", sim.time());
+  std::fprintf(f, "\n\n time =%13.4E\n", r.t);
   for (size_t p = 0; p < parts.size(); ++p) {
     const int64_t id = m.parts[p].id;
     if (id < 100000)
@@ -173,9 +172,10 @@ void LsdynaAsciiFiles::matsum(const Simulation& sim) {
       std::fprintf(f, " mat.#=%8lld", ll(id));
     std::fprintf(f, "          inten=%13.4E     kinen=%13.4E\n", parts[p].internal, parts[p].kinetic);
     double mom[3] = {0, 0, 0}, rbv[3] = {0, 0, 0};
-    if (body[p] >= 0)
+    const int body = groups_.body_of_part(static_cast<int32_t>(p));
+    if (body >= 0)
       for (int k = 0; k < 3; ++k) {
-        rbv[k] = rb[body[p]].v[k];
+        rbv[k] = rb[body].v[k];
         mom[k] = parts[p].mass * rbv[k];
       }
     std::fprintf(f, " x-mom=%13.4E     y-mom=%13.4E     z-mom=%13.4E\n", mom[0], mom[1], mom[2]);
@@ -183,18 +183,27 @@ void LsdynaAsciiFiles::matsum(const Simulation& sim) {
     std::fprintf(f, "                         hgeng=%13.4E     +mass=%13.4E\n", parts[p].hourglass,
                  parts[p].mass);
   }
-  matsum_.commit();
+  file_.commit();
 }
 
-void LsdynaAsciiFiles::nodout(const Simulation& sim) {
-  if (!nodout_.is_open()) return;
-  std::FILE* f = nodout_.stream();
+class AsciiNodout final : public RecordForm<NodoutRecord> {
+ public:
+  AsciiNodout(const std::string& dir, const LsdynaAsciiHeader& h) { open_with_header(file_, dir, "nodout", h); }
+  void write(const NodoutRecord& r) override;
+
+ private:
+  OutputFile file_;
+};
+
+void AsciiNodout::write(const NodoutRecord& r) {
+  const Simulation& sim = r.sim;
+  std::FILE* f = file_.stream();
   const Model& m = sim.model();
   const auto& x = sim.x();
   const auto& v = sim.v();
   const auto& a = sim.a();
   std::fprintf(f, "\n\n\n n o d a l   p r i n t   o u t   f o r   t i m e  ");
-  std::fprintf(f, "s t e p%8lld                              ( at time%12.5E )\n", ll(sim.cycle()), sim.time());
+  std::fprintf(f, "s t e p%8lld                              ( at time%12.5E )\n", ll(sim.cycle()), r.t);
   std::fprintf(f,
                "\n nodal point  x-disp     y-disp      z-disp      x-vel       y-vel       z-vel      "
                "x-accl      y-accl      z-accl      x-coor      y-coor      z-coor\n");
@@ -206,25 +215,35 @@ void LsdynaAsciiFiles::nodout(const Simulation& sim) {
     std::fprintf(f, "%12.4E%12.4E%12.4E", a[3 * n], a[3 * n + 1], a[3 * n + 2]);
     std::fprintf(f, "%12.4E%12.4E%12.4E\n", x[3 * n], x[3 * n + 1], x[3 * n + 2]);
   }
-  nodout_.commit();
+  file_.commit();
 }
 
-void LsdynaAsciiFiles::rbdout(const Simulation& sim) {
-  if (!rbdout_.is_open()) return;
-  std::FILE* f = rbdout_.stream();
+class AsciiRbdout final : public RecordForm<RbdoutRecord> {
+ public:
+  AsciiRbdout(const std::string& dir, const LsdynaAsciiHeader& h) { open_with_header(file_, dir, "rbdout", h); }
+  void write(const RbdoutRecord& r) override;
+
+ private:
+  OutputFile file_;
+  std::vector<double> x0_;  // centres at the first state (3 per body)
+  bool have_x0_ = false;
+};
+
+void AsciiRbdout::write(const RbdoutRecord& rec) {
+  const Simulation& sim = rec.sim;
+  std::FILE* f = file_.stream();
   const Model& m = sim.model();
-  const int nb = sim.rigid_body_count();
+  const std::vector<Simulation::RigidBodyResult>& rb = rec.bodies;
+  const int nb = static_cast<int>(rb.size());
   const int first_nodal = nb - static_cast<int>(m.nodal_rigid_bodies.size());
-  std::vector<Simulation::RigidBodyResult> rb(static_cast<size_t>(nb));
-  for (int b = 0; b < nb; ++b) rb[b] = sim.rigid_body_result(b);
-  if (!have_rb_x0_) {
-    rb_x0_.resize(3 * static_cast<size_t>(nb));
+  if (!have_x0_) {
+    x0_.resize(3 * static_cast<size_t>(nb));
     for (int b = 0; b < nb; ++b)
-      for (int k = 0; k < 3; ++k) rb_x0_[3 * b + k] = rb[b].x[k];
-    have_rb_x0_ = true;
+      for (int k = 0; k < 3; ++k) x0_[3 * b + k] = rb[b].x[k];
+    have_x0_ = true;
   }
   std::fprintf(f, "1\n\n  r i g i d   b o d y   m o t i o n   a t  cycle=%8lld    time=%15.6E\n", ll(sim.cycle()),
-               sim.time());
+               rec.t);
   for (int b = 0; b < nb; ++b) {
     const Simulation::RigidBodyResult& r = rb[b];
     if (b < first_nodal)
@@ -232,7 +251,7 @@ void LsdynaAsciiFiles::rbdout(const Simulation& sim) {
     else
       std::fprintf(f, "\n nodal rigid body%8lld\n", ll(r.id));
     double d[3], rot[3];
-    for (int k = 0; k < 3; ++k) d[k] = r.x[k] - rb_x0_[3 * b + k];
+    for (int k = 0; k < 3; ++k) d[k] = r.x[k] - x0_[3 * b + k];
     rotation_vector(r.R, rot);
     std::fprintf(f, "   global             x           y           z          x-rot       y-rot       z-rot\n");
     std::fprintf(f, "   coordinates:  %12.4E%12.4E%12.4E\n", r.x[0], r.x[1], r.x[2]);
@@ -265,24 +284,34 @@ void LsdynaAsciiFiles::rbdout(const Simulation& sim) {
     std::fprintf(f, " accelerations:  %12.4E%12.4E%12.4E%12.4E%12.4E%12.4E\n", la[0], la[1], la[2], lal[0],
                  lal[1], lal[2]);
   }
-  rbdout_.commit();
+  file_.commit();
 }
 
-void LsdynaAsciiFiles::deforc(const Simulation& sim) {
-  if (!deforc_.is_open()) return;
-  std::FILE* f = deforc_.stream();
+class AsciiDeforc final : public RecordForm<DeforcRecord> {
+ public:
+  AsciiDeforc(const std::string& dir, const LsdynaAsciiHeader& h) { open_with_header(file_, dir, "deforc", h); }
+  void write(const DeforcRecord& r) override;
+
+ private:
+  OutputFile file_;
+  std::vector<double> l0_;  // lengths at the first state
+  bool have_l0_ = false;
+};
+
+void AsciiDeforc::write(const DeforcRecord& rec) {
+  const Simulation& sim = rec.sim;
+  std::FILE* f = file_.stream();
   const Model& m = sim.model();
   const auto& x = sim.x();
-  std::vector<Simulation::DiscreteResult> res(deforc_elements_.size());
-  for (size_t i = 0; i < deforc_elements_.size(); ++i) res[i] = sim.discrete_result(deforc_elements_[i]);
+  const std::vector<Simulation::DiscreteResult>& res = rec.results;
   if (!have_l0_) {
     l0_.resize(res.size());
     for (size_t i = 0; i < res.size(); ++i) l0_[i] = res[i].length;
     have_l0_ = true;
   }
-  std::fprintf(f, "\n time.........................%14.5E\n", sim.time());
-  for (size_t i = 0; i < deforc_elements_.size(); ++i) {
-    const DiscreteElement& el = m.discretes[deforc_elements_[i]];
+  std::fprintf(f, "\n time.........................%14.5E\n", rec.t);
+  for (size_t i = 0; i < rec.elements.size(); ++i) {
+    const DiscreteElement& el = m.discretes[rec.elements[i]];
     // Components: the axial force times the unit vector from node 1 to node 2 (tension > 0:
     // the force on node 1, pulling it towards node 2).
     double u[3], len = 0;
@@ -300,7 +329,49 @@ void LsdynaAsciiFiles::deforc(const Simulation& sim) {
     std::fprintf(f, " resultant force..............%14.5E\n", F);
     std::fprintf(f, " change in length.............%14.5E\n", res[i].length - l0_[i]);
   }
-  deforc_.commit();
+  file_.commit();
+}
+
+}  // namespace
+
+LsdynaAsciiHeader lsdyna_ascii_header(const Simulation& sim) {
+  const std::time_t now = std::time(nullptr);
+  char buf[16] = "";
+  std::tm tm{};
+  if (localtime_r(&now, &tm)) std::strftime(buf, sizeof buf, "%m/%d/%Y", &tm);
+  return {sim.model().title, buf};
+}
+
+std::unique_ptr<RecordForm<GlstatRecord>> lsdyna_glstat(const std::string& dir, const Simulation& sim,
+                                                        const LsdynaAsciiHeader& header) {
+  if (!sim.model().outputs.glstat.given) return nullptr;
+  return std::make_unique<AsciiGlstat>(dir, header);
+}
+
+std::unique_ptr<RecordForm<MatsumRecord>> lsdyna_matsum(const std::string& dir, const Simulation& sim,
+                                                        const LsdynaAsciiHeader& header) {
+  if (!sim.model().outputs.matsum.given) return nullptr;
+  return std::make_unique<AsciiMatsum>(dir, sim, header);
+}
+
+std::unique_ptr<RecordForm<NodoutRecord>> lsdyna_nodout(const std::string& dir, const Simulation& sim,
+                                                        const LsdynaAsciiHeader& header) {
+  const OutputRequests& req = sim.model().outputs;
+  if (!req.nodout.given || req.history_nodes.empty()) return nullptr;
+  return std::make_unique<AsciiNodout>(dir, header);
+}
+
+std::unique_ptr<RecordForm<RbdoutRecord>> lsdyna_rbdout(const std::string& dir, const Simulation& sim,
+                                                        const LsdynaAsciiHeader& header) {
+  if (!sim.model().outputs.rbdout.given || sim.rigid_body_count() == 0) return nullptr;
+  return std::make_unique<AsciiRbdout>(dir, header);
+}
+
+std::unique_ptr<RecordForm<DeforcRecord>> lsdyna_deforc(const std::string& dir, const Simulation& sim,
+                                                        const LsdynaAsciiHeader& header,
+                                                        const std::vector<int32_t>& deforc_elements) {
+  if (!sim.model().outputs.deforc.given || deforc_elements.empty()) return nullptr;
+  return std::make_unique<AsciiDeforc>(dir, header);
 }
 
 }  // namespace neckdyn

@@ -343,7 +343,7 @@ void NeckOutputs::Impl::take_rows(double tol) {
   }
 }
 
-void NeckOutputs::sample(const Simulation& sim) {
+void NeckOutputs::write(const Simulation& sim) {
   Impl& o = *impl_;
   const double t = sim.time();
   const int64_t nt = static_cast<int64_t>(o.tracked.size());

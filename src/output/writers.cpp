@@ -44,81 +44,346 @@ void make_output_folder(const std::string& dir) {
 
 namespace {
 
-// Voigt xx yy zz xy yz zx -> the largest principal value of a symmetric tensor is not needed
-// here; stresses are written as components.
+// Numbers in the CSV files and VTU states: 9 significant digits.
 std::string g(double v) { return fmt::format("{:.9g}", v); }
+
+// ---- the CSV forms of the databases ----------------------------------------------------------
+
+class CsvGlstat final : public RecordForm<GlstatRecord> {
+ public:
+  explicit CsvGlstat(const std::string& dir)
+      : f_(dir + "/glstat.csv", "time,kinetic,internal,hourglass,damping,external_work,total,energy_error,added_mass,dt") {}
+  void write(const GlstatRecord& r) override {
+    const Energies& e = r.energies;
+    f_.write(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", g(r.t), g(e.kinetic), g(e.internal), g(e.hourglass),
+                         g(e.damping), g(e.external_work), g(e.total), g(e.energy_error), g(r.sim.added_mass()),
+                         g(r.sim.dt())));
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+// The energy error at the glstat times, for the run's maximum (max_abs). The error is a ratio to
+// the current energy scale, which is meaningless while the energies are still tiny (an impulsive
+// start gives an O(1) ratio of O(dt) energies): only the times when the scale is at least 1 % of
+// the largest scale of the run count.
+class EnergyErrorLog final : public RecordForm<GlstatRecord> {
+ public:
+  void write(const GlstatRecord& r) override { add(r.energies); }
+  void add(const Energies& e) {
+    const double scale = std::max({std::fabs(e.kinetic) + std::fabs(e.internal) + std::fabs(e.hourglass),
+                                   std::fabs(e.external_work)});
+    history_.emplace_back(scale, e.energy_error);
+  }
+  double max_abs() const {
+    double top = 0.0, worst = 0.0;
+    for (const auto& [sc, err] : history_) top = std::max(top, sc);
+    for (const auto& [sc, err] : history_)
+      if (sc >= 0.01 * top) worst = std::max(worst, std::fabs(err));
+    return worst;
+  }
+
+ private:
+  std::vector<std::pair<double, double>> history_;  // (energy scale, error)
+};
+
+class CsvMatsum final : public RecordForm<MatsumRecord> {
+ public:
+  explicit CsvMatsum(const std::string& dir) : f_(dir + "/matsum.csv", "time,part,internal,kinetic,hourglass,mass") {}
+  void write(const MatsumRecord& r) override {
+    const Model& m = r.sim.model();
+    std::string block;
+    for (size_t p = 0; p < r.parts.size(); ++p)
+      block += fmt::format("{},{},{},{},{},{}\n", g(r.t), m.parts[p].id, g(r.parts[p].internal),
+                           g(r.parts[p].kinetic), g(r.parts[p].hourglass), g(r.parts[p].mass));
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+class CsvNodout final : public RecordForm<NodoutRecord> {
+ public:
+  explicit CsvNodout(const std::string& dir) : f_(dir + "/nodout.csv", "time,node,x,y,z,dx,dy,dz,vx,vy,vz,ax,ay,az") {}
+  void write(const NodoutRecord& r) override {
+    const Model& m = r.sim.model();
+    const auto& x = r.sim.x();
+    const auto& v = r.sim.v();
+    const auto& a = r.sim.a();
+    std::string block;
+    for (int32_t n : m.outputs.history_nodes) {
+      const auto& X = m.node_x[n];
+      block += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", g(r.t), m.node_ids[n], g(x[3 * n]),
+                           g(x[3 * n + 1]), g(x[3 * n + 2]), g(x[3 * n] - X[0]), g(x[3 * n + 1] - X[1]),
+                           g(x[3 * n + 2] - X[2]), g(v[3 * n]), g(v[3 * n + 1]), g(v[3 * n + 2]), g(a[3 * n]),
+                           g(a[3 * n + 1]), g(a[3 * n + 2]));
+    }
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+class CsvElout final : public RecordForm<EloutRecord> {
+ public:
+  explicit CsvElout(const std::string& dir)
+      : f_(dir + "/elout.csv", "time,element,sxx,syy,szz,sxy,syz,szx,max_principal_strain,energy_density") {}
+  void write(const EloutRecord& rec) override {
+    const Model& m = rec.sim.model();
+    std::string block;
+    for (size_t i = 0; i < rec.elements.size(); ++i) {
+      const Simulation::ElementResult& r = rec.elements[i];
+      block += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", g(rec.t), m.solids[m.outputs.history_solids[i]].id,
+                           g(r.stress[0]), g(r.stress[1]), g(r.stress[2]), g(r.stress[3]), g(r.stress[4]),
+                           g(r.stress[5]), g(r.max_principal_strain), g(r.energy_density));
+    }
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+class CsvRbdout final : public RecordForm<RbdoutRecord> {
+ public:
+  explicit CsvRbdout(const std::string& dir)
+      : f_(dir + "/rbdout.csv",
+           "time,part,x,y,z,vx,vy,vz,ax,ay,az,wx,wy,wz,alphax,alphay,alphaz,r11,r12,r13,r21,r22,r23,r31,r32,r33") {}
+  void write(const RbdoutRecord& rec) override {
+    std::string block;
+    for (const Simulation::RigidBodyResult& r : rec.bodies) {
+      block += fmt::format("{},{}", g(rec.t), r.id);
+      for (const double* q : {r.x, r.v, r.a, r.w, r.alpha}) block += fmt::format(",{},{},{}", g(q[0]), g(q[1]), g(q[2]));
+      for (double c : r.R) block += "," + g(c);
+      block += "\n";
+    }
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+class CsvDeforc final : public RecordForm<DeforcRecord> {
+ public:
+  explicit CsvDeforc(const std::string& dir)
+      : f_(dir + "/deforc.csv", "time,element,length,velocity,force,activation") {}
+  void write(const DeforcRecord& rec) override {
+    const Model& m = rec.sim.model();
+    std::string block;
+    for (size_t i = 0; i < rec.elements.size(); ++i) {
+      const Simulation::DiscreteResult& r = rec.results[i];
+      block += fmt::format("{},{},{},{},{},{}\n", g(rec.t), m.discretes[rec.elements[i]].id, g(r.length),
+                           g(r.velocity), g(r.force), g(r.activation));
+    }
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+// 6-DOF joints (*ELEMENT_BEAM ELFORM 6): displacements and rotations in the joint's current
+// local axes r, s, t, and the resultant forces and moments.
+class CsvJntforc final : public RecordForm<JntforcRecord> {
+ public:
+  explicit CsvJntforc(const std::string& dir)
+      : f_(dir + "/jntforc.csv", "time,element,dr,ds,dt,rr,rs,rt,fr,fs,ft,mr,ms,mt,energy") {}
+  void write(const JntforcRecord& rec) override {
+    const Model& m = rec.sim.model();
+    std::string block;
+    for (size_t e = 0; e < rec.joints.size(); ++e) {
+      const Simulation::JointResult& r = rec.joints[e];
+      block += fmt::format("{},{}", g(rec.t), m.beams[e].id);
+      for (double d : r.dof) block += "," + g(d);
+      for (double f : r.resultant) block += "," + g(f);
+      block += "," + g(r.energy) + "\n";
+    }
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+// ---- the records ------------------------------------------------------------------------------
+
+GlstatRecord glstat_record(const Simulation& sim) { return {sim, sim.time(), sim.energies()}; }
+MatsumRecord matsum_record(const Simulation& sim) { return {sim, sim.time(), sim.part_results()}; }
+NodoutRecord nodout_record(const Simulation& sim) { return {sim, sim.time()}; }
+
+EloutRecord elout_record(const Simulation& sim) {
+  EloutRecord r{sim, sim.time(), {}};
+  for (int32_t s : sim.model().outputs.history_solids) r.elements.push_back(sim.element_result(s));
+  return r;
+}
+
+RbdoutRecord rbdout_record(const Simulation& sim) {
+  RbdoutRecord r{sim, sim.time(), {}};
+  for (int b = 0; b < sim.rigid_body_count(); ++b) r.bodies.push_back(sim.rigid_body_result(b));
+  return r;
+}
+
+JntforcRecord jntforc_record(const Simulation& sim) {
+  JntforcRecord r{sim, sim.time(), {}};
+  for (size_t e = 0; e < sim.model().beams.size(); ++e) r.joints.push_back(sim.joint_result(static_cast<int32_t>(e)));
+  return r;
+}
+
+// ---- the writers besides the databases --------------------------------------------------------
+
+// Per-element maxima of the strain and energy density, tracked every cycle so that a short peak
+// is not missed between outputs (each element's own slots: the same on any number of threads);
+// elements.csv at the end.
+class ElementMaxima final : public OutputWriter {
+ public:
+  ElementMaxima(const std::string& dir, size_t solids)
+      : dir_(dir), max_strain_(solids, 0.0), t_max_strain_(solids, 0.0), max_energy_(solids, 0.0),
+        t_max_energy_(solids, 0.0) {}
+  bool due(double) override { return true; }
+  void write(const Simulation& sim) override {
+    const double t = sim.time();
+    const int64_t ns = static_cast<int64_t>(max_strain_.size());
+    const std::vector<Simulation::ElementPeak>& peaks = sim.element_peaks();
+#pragma omp parallel for schedule(static) if (ns >= 4096)
+    for (int64_t i = 0; i < ns; ++i) {
+      const Simulation::ElementPeak& r = peaks[i];
+      if (r.max_principal_strain > max_strain_[i]) {
+        max_strain_[i] = r.max_principal_strain;
+        t_max_strain_[i] = t;
+      }
+      if (r.energy_density > max_energy_[i]) {
+        max_energy_[i] = r.energy_density;
+        t_max_energy_[i] = t;
+      }
+    }
+  }
+  void finish(const Simulation& sim) override {
+    const Model& m = sim.model();
+    CsvFile el(dir_ + "/elements.csv",
+               "element,part,max_principal_strain,t_max_strain,max_energy_density,t_max_energy,volume");
+    std::string block;
+    for (size_t i = 0; i < m.solids.size(); ++i) {
+      const auto r = sim.element_result(static_cast<int32_t>(i));
+      block += fmt::format("{},{},{},{},{},{},{}\n", m.solids[i].id, m.parts[m.solids[i].part].id,
+                           g(max_strain_[i]), g(t_max_strain_[i]), g(max_energy_[i]), g(t_max_energy_[i]),
+                           g(r.volume0));
+    }
+    el.write(block);
+    el.close();
+  }
+
+ private:
+  std::string dir_;
+  std::vector<double> max_strain_, t_max_strain_, max_energy_, t_max_energy_;
+};
+
+// The mesh states at the *DATABASE_BINARY_D3PLOT interval: a VTU file each (vtu/, listed in
+// results.pvd) and the d3plot family; the last state at the end unless it was just written.
+class MeshStates final : public OutputWriter {
+ public:
+  MeshStates(const std::string& dir, OutputClock clock) : dir_(dir), clock_(clock) {}
+  bool enabled() const { return clock_.enabled(); }
+  void set_d3plot(std::unique_ptr<D3plotWriter> d3plot) { d3plot_ = std::move(d3plot); }
+  double d3plot_seconds() const { return d3plot_ ? d3plot_->seconds() : 0.0; }
+  bool due(double t) override { return clock_.due(t); }
+  void write(const Simulation& sim) override {
+    const std::string name = fmt::format("vtu/state_{:04d}.vtu", states_.size());
+    write_vtu(dir_ + "/" + name, sim);
+    if (d3plot_) d3plot_->write_state(sim);
+    states_.emplace_back(sim.time(), name);
+    last_time_ = sim.time();
+    write_pvd();
+  }
+  void finish(const Simulation& sim) override {
+    if (last_time_ != sim.time()) write(sim);
+  }
+
+ private:
+  void write_pvd() const {
+    std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+    for (const auto& [t, file] : states_)
+      text += fmt::format("  <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, file);
+    text += "</Collection>\n</VTKFile>\n";
+    write_file_atomically(dir_ + "/results.pvd", text);  // never a half-written collection
+  }
+
+  std::string dir_;
+  OutputClock clock_;
+  std::unique_ptr<D3plotWriter> d3plot_;
+  std::vector<std::pair<double, std::string>> states_;  // (time, file) for results.pvd
+  double last_time_ = -1.0;
+};
+
+template <class Record>
+Database<Record>* add_database(std::vector<std::unique_ptr<OutputWriter>>& list, double dt,
+                               Record (*former)(const Simulation&)) {
+  auto db = std::make_unique<Database<Record>>(OutputClock(dt), former);
+  Database<Record>* p = db.get();
+  list.push_back(std::move(db));
+  return p;
+}
 
 }  // namespace
 
 struct RunOutputs::Impl {
-  std::string dir;
-  OutputClock glstat_clock{0}, matsum_clock{0}, nodout_clock{0}, elout_clock{0}, d3plot_clock{0};
-  OutputClock rbdout_clock{0}, deforc_clock{0};
-  std::unique_ptr<CsvFile> glstat, matsum, nodout, elout, rbdout, deforc, jntforc;
-  std::vector<int32_t> deforc_elements;  // Model::discretes indices written to deforc.csv
-  std::vector<std::pair<double, std::string>> states;  // (time, file) for results.pvd
-  // Per-element maxima over time.
-  std::vector<double> max_strain, t_max_strain, max_energy, t_max_energy;
-  double last_state_time = -1.0;
-  std::vector<std::pair<double, double>> error_history;  // (energy scale, error) at glstat times
-  std::unique_ptr<NeckOutputs> neck;  // kinematics.csv, muscles.csv ($NECKDYN directives)
-  std::unique_ptr<LsdynaAsciiFiles> ascii;  // glstat, matsum, nodout, rbdout, deforc (LS-DYNA layout)
-  std::unique_ptr<D3plotWriter> d3plot;  // d3plot family (LS-DYNA binary), same times as the VTU states
-
-  void write_pvd() const;
-  void record_error(const Energies& e);
+  ElementMaxima* maxima = nullptr;
+  MeshStates* states = nullptr;
+  NeckOutputs* neck = nullptr;  // kinematics.csv, muscles.csv ($NECKDYN directives), or null
+  EnergyErrorLog* energy_log = nullptr;
+  std::vector<std::unique_ptr<OutputWriter>> writers;  // in the order they write
+  std::vector<int32_t> deforc_elements;  // Model::discretes indices written to deforc
 };
 
-// The energy error is a ratio to the current energy scale, which is meaningless while the
-// energies are still tiny (an impulsive start gives an O(1) ratio of O(dt) energies). The run's
-// maximum counts only the times when the scale is at least 1 % of the largest scale of the run.
-void RunOutputs::Impl::record_error(const Energies& e) {
-  const double scale = std::max({std::fabs(e.kinetic) + std::fabs(e.internal) + std::fabs(e.hourglass),
-                                 std::fabs(e.external_work)});
-  error_history.emplace_back(scale, e.energy_error);
-}
-
-void RunOutputs::Impl::write_pvd() const {
-  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  for (const auto& [t, file] : states)
-    text += fmt::format("  <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, file);
-  text += "</Collection>\n</VTKFile>\n";
-  write_file_atomically(dir + "/results.pvd", text);  // never a half-written collection
-}
-
+// The writers in their order: the element maxima, the databases (glstat, matsum, nodout, elout,
+// rbdout, deforc, jntforc), the mesh states, the neck outputs. The files are made in the order
+// d3plot, the CSV files, the neck outputs, the LS-DYNA ASCII files.
 RunOutputs::RunOutputs(const std::string& dir, const Simulation& sim, const D3plotOptions& d3plot)
     : impl_(std::make_unique<Impl>()) {
   Impl& o = *impl_;
-  o.dir = dir;
   const Model& m = sim.model();
   const OutputRequests& req = m.outputs;
   // glstat and matsum are always written: every 1/100 of the run unless the deck says.
   const double dflt = m.termination.endtim > 0 ? m.termination.endtim / 100.0 : 0.0;
-  o.glstat_clock = OutputClock(req.glstat.given ? req.glstat.dt : dflt);
-  o.matsum_clock = OutputClock(req.matsum.given ? req.matsum.dt : dflt);
-  o.nodout_clock = OutputClock(req.nodout.given ? req.nodout.dt : dflt);
-  o.elout_clock = OutputClock(req.elout.given ? req.elout.dt : dflt);
-  o.rbdout_clock = OutputClock(req.rbdout.given ? req.rbdout.dt : dflt);
-  o.deforc_clock = OutputClock(req.deforc.given ? req.deforc.dt : dflt);
-  o.d3plot_clock = OutputClock(req.d3plot.given ? req.d3plot.dt : (m.termination.endtim > 0 ? m.termination.endtim / 20.0 : 0.0));
+  auto dt_of = [&](const DatabaseRequest& r) { return r.given ? r.dt : dflt; };
+  auto states = std::make_unique<MeshStates>(
+      dir, OutputClock(req.d3plot.given ? req.d3plot.dt : (m.termination.endtim > 0 ? m.termination.endtim / 20.0 : 0.0)));
   make_output_folder(dir);
   make_output_folder(dir + "/vtu");
-  if (d3plot.enabled && o.d3plot_clock.enabled()) o.d3plot = std::make_unique<D3plotWriter>(dir, sim, d3plot);
-  o.glstat = std::make_unique<CsvFile>(
-      dir + "/glstat.csv",
-      "time,kinetic,internal,hourglass,damping,external_work,total,energy_error,added_mass,dt");
-  o.matsum = std::make_unique<CsvFile>(dir + "/matsum.csv", "time,part,internal,kinetic,hourglass,mass");
-  if (!req.history_nodes.empty())
-    o.nodout = std::make_unique<CsvFile>(dir + "/nodout.csv",
-                                         "time,node,x,y,z,dx,dy,dz,vx,vy,vz,ax,ay,az");
-  if (!req.history_solids.empty())
-    o.elout = std::make_unique<CsvFile>(
-        dir + "/elout.csv",
-        "time,element,sxx,syy,szz,sxy,syz,szx,max_principal_strain,energy_density");
-  if (sim.rigid_body_count() > 0)
-    o.rbdout = std::make_unique<CsvFile>(
-        dir + "/rbdout.csv",
-        "time,part,x,y,z,vx,vy,vz,ax,ay,az,wx,wy,wz,alphax,alphay,alphaz,r11,r12,r13,r21,r22,r23,r31,r32,r33");
+  if (d3plot.enabled && states->enabled()) states->set_d3plot(std::make_unique<D3plotWriter>(dir, sim, d3plot));
+
+  auto maxima = std::make_unique<ElementMaxima>(dir, m.solids.size());
+  o.maxima = maxima.get();
+  o.writers.push_back(std::move(maxima));
+  auto* glstat = add_database(o.writers, dt_of(req.glstat), glstat_record);
+  auto log = std::make_unique<EnergyErrorLog>();
+  o.energy_log = log.get();
+  glstat->add(std::move(log));
+  glstat->add(std::make_unique<CsvGlstat>(dir));
+  auto* matsum = add_database(o.writers, dt_of(req.matsum), matsum_record);
+  matsum->add(std::make_unique<CsvMatsum>(dir));
+  Database<NodoutRecord>* nodout = nullptr;
+  if (!req.history_nodes.empty()) {
+    nodout = add_database(o.writers, dt_of(req.nodout), nodout_record);
+    nodout->add(std::make_unique<CsvNodout>(dir));
+  }
+  if (!req.history_solids.empty()) add_database(o.writers, dt_of(req.elout), elout_record)->add(std::make_unique<CsvElout>(dir));
+  Database<RbdoutRecord>* rbdout = nullptr;
+  if (sim.rigid_body_count() > 0) {
+    rbdout = add_database(o.writers, dt_of(req.rbdout), rbdout_record);
+    rbdout->add(std::make_unique<CsvRbdout>(dir));
+  }
+  Database<DeforcRecord>* deforc = nullptr;
   if (!m.discretes.empty()) {
     // *DATABASE_HISTORY_DISCRETE selects elements; without it every discrete element is written.
     if (!req.history_discretes.empty()) {
@@ -127,175 +392,54 @@ RunOutputs::RunOutputs(const std::string& dir, const Simulation& sim, const D3pl
       o.deforc_elements.resize(m.discretes.size());
       for (size_t i = 0; i < m.discretes.size(); ++i) o.deforc_elements[i] = static_cast<int32_t>(i);
     }
-    o.deforc = std::make_unique<CsvFile>(dir + "/deforc.csv", "time,element,length,velocity,force,activation");
+    const std::vector<int32_t>& elements = o.deforc_elements;
+    auto db = std::make_unique<Database<DeforcRecord>>(OutputClock(dt_of(req.deforc)), [&elements](const Simulation& s) {
+      DeforcRecord r{s, s.time(), elements, {}};
+      for (int32_t e : elements) r.results.push_back(s.discrete_result(e));
+      return r;
+    });
+    deforc = db.get();
+    o.writers.push_back(std::move(db));
+    deforc->add(std::make_unique<CsvDeforc>(dir));
   }
-  // 6-DOF joints (*ELEMENT_BEAM ELFORM 6) at the *DATABASE_DEFORC interval: displacements and
-  // rotations in the joint's current local axes r, s, t, and the resultant forces and moments.
-  if (!m.beams.empty())
-    o.jntforc = std::make_unique<CsvFile>(dir + "/jntforc.csv",
-                                          "time,element,dr,ds,dt,rr,rs,rt,fr,fs,ft,mr,ms,mt,energy");
-  const size_t ne = m.solids.size();
-  o.max_strain.assign(ne, 0.0);
-  o.t_max_strain.assign(ne, 0.0);
-  o.max_energy.assign(ne, 0.0);
-  o.t_max_energy.assign(ne, 0.0);
-  if (m.neck.has_kinematics() || !m.neck.muscles.empty()) o.neck = std::make_unique<NeckOutputs>(dir, sim);
-  o.ascii = std::make_unique<LsdynaAsciiFiles>(dir, sim, o.deforc_elements);
+  // The joints at the *DATABASE_DEFORC interval.
+  if (!m.beams.empty()) add_database(o.writers, dt_of(req.deforc), jntforc_record)->add(std::make_unique<CsvJntforc>(dir));
+  o.states = states.get();
+  o.writers.push_back(std::move(states));
+  if (m.neck.has_kinematics() || !m.neck.muscles.empty()) {
+    auto neck = std::make_unique<NeckOutputs>(dir, sim);
+    o.neck = neck.get();
+    o.writers.push_back(std::move(neck));
+  }
+
+  const LsdynaAsciiHeader header = lsdyna_ascii_header(sim);
+  glstat->add(lsdyna_glstat(dir, sim, header));
+  matsum->add(lsdyna_matsum(dir, sim, header));
+  if (nodout) nodout->add(lsdyna_nodout(dir, sim, header));
+  if (rbdout) rbdout->add(lsdyna_rbdout(dir, sim, header));
+  if (deforc) deforc->add(lsdyna_deforc(dir, sim, header, o.deforc_elements));
 }
 
 RunOutputs::~RunOutputs() = default;
 
-double RunOutputs::d3plot_seconds() const { return impl_->d3plot ? impl_->d3plot->seconds() : 0.0; }
+double RunOutputs::d3plot_seconds() const { return impl_->states->d3plot_seconds(); }
 
-double RunOutputs::max_abs_energy_error() const {
-  double top = 0.0, worst = 0.0;
-  for (const auto& [sc, err] : impl_->error_history) top = std::max(top, sc);
-  for (const auto& [sc, err] : impl_->error_history)
-    if (sc >= 0.01 * top) worst = std::max(worst, std::fabs(err));
-  return worst;
-}
+double RunOutputs::max_abs_energy_error() const { return impl_->energy_log->max_abs(); }
 
 void RunOutputs::sample(const Simulation& sim) {
-  Impl& o = *impl_;
-  const Model& m = sim.model();
   const double t = sim.time();
-
-  // Element maxima are tracked every cycle, so a short peak is not missed between outputs
-  // (each element's own slots: the same on any number of threads).
-  const int64_t ns = static_cast<int64_t>(m.solids.size());
-  const std::vector<Simulation::ElementPeak>& peaks = sim.element_peaks();
-#pragma omp parallel for schedule(static) if (ns >= 4096)
-  for (int64_t i = 0; i < ns; ++i) {
-    const Simulation::ElementPeak& r = peaks[i];
-    if (r.max_principal_strain > o.max_strain[i]) {
-      o.max_strain[i] = r.max_principal_strain;
-      o.t_max_strain[i] = t;
-    }
-    if (r.energy_density > o.max_energy[i]) {
-      o.max_energy[i] = r.energy_density;
-      o.t_max_energy[i] = t;
-    }
-  }
-
-  if (o.glstat_clock.due(t)) {
-    const Energies e = sim.energies();
-    o.record_error(e);
-    o.glstat->write(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", g(t), g(e.kinetic), g(e.internal),
-                                g(e.hourglass), g(e.damping), g(e.external_work), g(e.total),
-                                g(e.energy_error), g(sim.added_mass()), g(sim.dt())));
-    o.glstat->flush();
-    o.ascii->glstat(sim, e);
-  }
-  if (o.matsum_clock.due(t)) {
-    const auto parts = sim.part_results();
-    std::string block;
-    for (size_t p = 0; p < parts.size(); ++p)
-      block += fmt::format("{},{},{},{},{},{}\n", g(t), m.parts[p].id, g(parts[p].internal),
-                           g(parts[p].kinetic), g(parts[p].hourglass), g(parts[p].mass));
-    o.matsum->write(block);
-    o.matsum->flush();
-    o.ascii->matsum(sim);
-  }
-  if (o.nodout && o.nodout_clock.due(t)) {
-    const auto& x = sim.x();
-    const auto& v = sim.v();
-    const auto& a = sim.a();
-    std::string block;
-    for (int32_t n : m.outputs.history_nodes) {
-      const auto& X = m.node_x[n];
-      block += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", g(t), m.node_ids[n],
-                           g(x[3 * n]), g(x[3 * n + 1]), g(x[3 * n + 2]), g(x[3 * n] - X[0]),
-                           g(x[3 * n + 1] - X[1]), g(x[3 * n + 2] - X[2]), g(v[3 * n]), g(v[3 * n + 1]),
-                           g(v[3 * n + 2]), g(a[3 * n]), g(a[3 * n + 1]), g(a[3 * n + 2]));
-    }
-    o.nodout->write(block);
-    o.nodout->flush();
-    o.ascii->nodout(sim);
-  }
-  if (o.elout && o.elout_clock.due(t)) {
-    std::string block;
-    for (int32_t s : m.outputs.history_solids) {
-      const auto r = sim.element_result(s);
-      block += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", g(t), m.solids[s].id, g(r.stress[0]),
-                           g(r.stress[1]), g(r.stress[2]), g(r.stress[3]), g(r.stress[4]),
-                           g(r.stress[5]), g(r.max_principal_strain), g(r.energy_density));
-    }
-    o.elout->write(block);
-    o.elout->flush();
-  }
-  if (o.rbdout && o.rbdout_clock.due(t)) {
-    std::string block;
-    for (int b = 0; b < sim.rigid_body_count(); ++b) {
-      const Simulation::RigidBodyResult r = sim.rigid_body_result(b);
-      block += fmt::format("{},{}", g(t), r.id);
-      for (const double* q : {r.x, r.v, r.a, r.w, r.alpha})
-        block += fmt::format(",{},{},{}", g(q[0]), g(q[1]), g(q[2]));
-      for (double c : r.R) block += "," + g(c);
-      block += "\n";
-    }
-    o.rbdout->write(block);
-    o.rbdout->flush();
-    o.ascii->rbdout(sim);
-  }
-  if ((o.deforc || o.jntforc) && o.deforc_clock.due(t)) {
-    if (o.deforc) {
-      std::string block;
-      for (int32_t e : o.deforc_elements) {
-        const Simulation::DiscreteResult r = sim.discrete_result(e);
-        block += fmt::format("{},{},{},{},{},{}\n", g(t), m.discretes[e].id, g(r.length), g(r.velocity),
-                             g(r.force), g(r.activation));
-      }
-      o.deforc->write(block);
-      o.deforc->flush();
-      o.ascii->deforc(sim);
-    }
-    if (o.jntforc) {
-      std::string block;
-      for (size_t e = 0; e < m.beams.size(); ++e) {
-        const Simulation::JointResult r = sim.joint_result(static_cast<int32_t>(e));
-        block += fmt::format("{},{}", g(t), m.beams[e].id);
-        for (double d : r.dof) block += "," + g(d);
-        for (double f : r.resultant) block += "," + g(f);
-        block += "," + g(r.energy) + "\n";
-      }
-      o.jntforc->write(block);
-      o.jntforc->flush();
-    }
-  }
-  if (o.d3plot_clock.due(t)) write_state(sim);
-  if (o.neck) o.neck->sample(sim);
+  for (const auto& w : impl_->writers)
+    if (w->due(t)) w->write(sim);
 }
 
-void RunOutputs::write_state(const Simulation& sim) {
-  Impl& o = *impl_;
-  const std::string name = fmt::format("vtu/state_{:04d}.vtu", o.states.size());
-  write_vtu(o.dir + "/" + name, sim);
-  if (o.d3plot) o.d3plot->write_state(sim);
-  o.states.emplace_back(sim.time(), name);
-  o.last_state_time = sim.time();
-  o.write_pvd();
-}
-
+// The small tables first, the last mesh state (the largest file) at the end: on a full disk a
+// failure there must not lose the others.
 void RunOutputs::finish(const Simulation& sim) {
   Impl& o = *impl_;
-  const Model& m = sim.model();
-  // The small tables first, the last mesh state (the largest file) at the end: on a full disk
-  // a failure there must not lose the others.
   if (o.neck) o.neck->finish(sim);
-  // The final energies line, if the last cycle was not on an output time.
-  o.record_error(sim.energies());
-  CsvFile el(o.dir + "/elements.csv",
-             "element,part,max_principal_strain,t_max_strain,max_energy_density,t_max_energy,volume");
-  std::string block;
-  for (size_t i = 0; i < m.solids.size(); ++i) {
-    const auto r = sim.element_result(static_cast<int32_t>(i));
-    block += fmt::format("{},{},{},{},{},{},{}\n", m.solids[i].id, m.parts[m.solids[i].part].id,
-                         g(o.max_strain[i]), g(o.t_max_strain[i]), g(o.max_energy[i]),
-                         g(o.t_max_energy[i]), g(r.volume0));
-  }
-  el.write(block);
-  el.close();
-  if (o.last_state_time != sim.time()) write_state(sim);
+  o.energy_log->add(sim.energies());  // the final energies, if the last cycle was not on an output time
+  o.maxima->finish(sim);
+  o.states->finish(sim);
 }
 
 void write_vtu(const std::string& path, const Simulation& sim) {

@@ -438,6 +438,46 @@ TEST(LsdynaAsciiRun, RigidSpringDeckMatchesTheCsvs) {
   }
 }
 
+// Three rigid unit cubes merged by (lead 1, constrained 2) and then (lead 3, constrained 2): one
+// body (part 3 heads it, since the second merge puts the group of 1 and 2 under 3), launched at
+// vx = 2 m/s with no load. Every one of the three parts moves with that body, so matsum gives
+// each x-rbv = 2 at every state; the body's mass, 3 x 1000 kg (rho 1000 in a 1 m cube), is
+// booked on its head part 3 (x-mom 6000), the others carry none.
+TEST(LsdynaAsciiRun, MatsumGivesEveryMergedPartItsBodysVelocity) {
+  std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n1.0e-3\n*CONTROL_TIMESTEP\n1.0e-4\n*DATABASE_MATSUM\n2.5e-4\n"
+      "*SECTION_SOLID\n1,1\n*MAT_RIGID\n1,1000.0,1.0e9,0.3\n0,0,0\n*NODE\n";
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 8; ++k) {
+      const int x = 2 * c + ((k == 1 || k == 2 || k == 5 || k == 6) ? 1 : 0);
+      const int y = (k == 2 || k == 3 || k == 6 || k == 7) ? 1 : 0;
+      deck += std::to_string(10 * c + k + 1) + "," + std::to_string(x) + "," + std::to_string(y) + "," +
+              std::to_string(k >= 4 ? 1 : 0) + "\n";
+    }
+  for (int c = 0; c < 3; ++c) {
+    const std::string pid = std::to_string(c + 1);
+    deck += "*PART\ncube " + pid + "\n" + pid + ",1,1\n*ELEMENT_SOLID\n" + pid + "," + pid + "\n";
+    for (int k = 0; k < 8; ++k) deck += std::to_string(10 * c + k + 1) + (k < 7 ? "," : "\n");
+  }
+  deck += "*CONSTRAINED_RIGID_BODIES\n1,2\n3,2\n*INITIAL_VELOCITY_RIGID_BODY\n3,2.0,0,0,0,0,0\n*END\n";
+  const fs::path path = fs::temp_directory_path() / "neckdyn_lsdyna_ascii_merged.k";
+  { std::ofstream(path) << deck; }
+  const fs::path out = run(path, "merged");
+  const auto ms = read_matsum(out / "matsum");
+  ASSERT_GE(ms.size(), 4u);  // t = 0, 0.25, 0.5, 0.75, 1 ms
+  for (const MatState& st : ms) {
+    ASSERT_EQ(st.parts.size(), 3u);
+    for (long long pid : {1, 2, 3}) {
+      const auto& a = st.parts.at(pid);  // inten kinen xmom ymom zmom xrbv yrbv zrbv hgeng mass
+      const double mass = pid == 3 ? 3000.0 : 0.0;
+      EXPECT_DOUBLE_EQ(a[5], 2.0) << "part " << pid << " at t = " << st.time;
+      EXPECT_DOUBLE_EQ(a[6], 0.0);
+      EXPECT_DOUBLE_EQ(a[9], mass) << "part " << pid;
+      EXPECT_DOUBLE_EQ(a[2], 2.0 * mass) << "part " << pid;
+    }
+  }
+}
+
 // The muscle-block example: a deformable model (nodout of solid nodes, matsum of a solid part).
 TEST(LsdynaAsciiRun, ExampleBlockMatchesTheCsvs) {
   const fs::path out = run(fs::path(NECKDYN_SOURCE_DIR) / "cases" / "example_block.k", "block");

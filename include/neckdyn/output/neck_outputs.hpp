@@ -7,16 +7,20 @@
 #include <memory>
 #include <string>
 
-#include "neckdyn/solver/simulation.hpp"
+#include "neckdyn/output/writer.hpp"
 
 namespace neckdyn {
 
-class NeckOutputs {
+// A writer of the run folder that looks at every cycle (due() is always true): write() after
+// construction (t = 0) and after every step(); finish(): the last kinematics rows and
+// muscles.csv, on any ending.
+class NeckOutputs final : public OutputWriter {
  public:
   NeckOutputs(const std::string& dir, const Simulation& sim);
-  ~NeckOutputs();
-  void sample(const Simulation& sim);  // after construction (t = 0) and after every step()
-  void finish(const Simulation& sim);  // last kinematics rows and muscles.csv; on any ending
+  ~NeckOutputs() override;
+  bool due(double) override { return true; }
+  void write(const Simulation& sim) override;
+  void finish(const Simulation& sim) override;
 
  private:
   struct Impl;

@@ -1,6 +1,6 @@
-// Output writers of the run folder. Each subscribes to the loop through sample(): it writes when
-// its interval is due (at t = 0 and at the first cycle at or past each multiple of its DT, as
-// LS-DYNA does) and flushes after each block, so a run that dies keeps its history.
+// The outputs of the run folder: RunOutputs and its writers (the interface: writer.hpp). A writer
+// writes when its interval is due (at t = 0 and at the first cycle at or past each multiple of
+// its DT, as LS-DYNA does) and commits each block, so a run that dies keeps its history.
 #pragma once
 
 #include <cstdio>
@@ -10,6 +10,7 @@
 
 #include "neckdyn/output/d3plot.hpp"
 #include "neckdyn/output/file.hpp"
+#include "neckdyn/output/writer.hpp"
 #include "neckdyn/solver/simulation.hpp"
 
 namespace neckdyn {
@@ -29,18 +30,6 @@ class CsvFile {
   OutputFile f_;
 };
 
-// Interval bookkeeping: due at t = 0 and whenever t has reached the next multiple of dt.
-class OutputClock {
- public:
-  explicit OutputClock(double dt) : dt_(dt) {}
-  bool enabled() const { return dt_ > 0.0; }
-  bool due(double t);  // true once per interval; advances the clock
-
- private:
-  double dt_;
-  double next_ = 0.0;
-};
-
 // All outputs of a run folder (docs/outputs.md): glstat, matsum, nodout, elout, rbdout (rigid
 // bodies, when the model has any), deforc (discrete elements, all of them or the
 // *DATABASE_HISTORY_DISCRETE ones, when the model has any), elements.csv, and the VTU states and
@@ -51,11 +40,11 @@ class RunOutputs {
   ~RunOutputs();
   void sample(const Simulation& sim);  // call after construction and after every step()
   void finish(const Simulation& sim);  // elements.csv and a last state; call on any ending
+  // Largest |energy_error| at the glstat times once the energies reach 1 % of their peak.
   double max_abs_energy_error() const;
-  double d3plot_seconds() const;  // wall time spent writing d3plot states (0 without d3plot)  // largest |energy_error| at glstat times once the energies reach 1 % of their peak
+  double d3plot_seconds() const;  // wall time spent writing d3plot states (0 without d3plot)
 
  private:
-  void write_state(const Simulation& sim);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
