@@ -7,7 +7,7 @@ $ from: meshes/muscle_paths.csv
 $ CMM muscle solids: Ogden (KTH: mu 28643 / 172000 Pa, alpha 12 / 0.5) + five Prony terms, rho 1060 kg/m^3.
 $ Prony G_i / beta_i: fitted to a box relaxation spectrum 1 ms .. 1 s of total strength G0 = 214858 Pa
 $ (docs/model/cmm.md, 'Prony fit'). MUSCALE scales the Ogden mu, PRONYS the Prony G_i. MUSPR is Poisson's
-$ ratio: 0.49, the smallest the issue allows, as the bulk modulus it sets governs the time step.
+$ ratio: 0.49, the lowest the model takes (>= 0.49), as the bulk modulus it sets governs the time step.
 *PARAMETER
 R MUSCALE        1.0R PRONYS         1.0R MUSPR         0.49
 *PARAMETER_EXPRESSION

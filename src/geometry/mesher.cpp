@@ -702,7 +702,7 @@ double hex_volume(const std::array<Vec3, 8>& x) {
 }
 
 bool MeshQuality::meets_targets() const {
-  // The targets: volume within 3 %, nothing inverted, scaled Jacobian > 0.1 everywhere and
+  // The mesher's quality targets: volume within 3 %, nothing inverted, scaled Jacobian > 0.1 everywhere and
   // >= 0.3 for 99 %, boundary within one size of the surface (the distance back is reported).
   return elements > 0 && std::fabs(volume_error) <= 0.03 && inverted == 0 && sj_min > 0.1 && sj_fraction_03 >= 0.99 &&
          hausdorff_mesh_to_surface <= size;

@@ -113,7 +113,7 @@ void expect_valid(const MeshResult& r, const TriMesh& s, double h) {
 }
 
 // Sphere r = 10 at size 2 (10 elements across) and an ellipsoid 20 x 12 x 8 at size 2 (8 across
-// its thinnest axis): every target of the issue, one piece, and the element count of the hand
+// its thinnest axis): every quality target (MeshQuality::meets_targets), one piece, and the element count of the hand
 // estimate.
 // The sphere is moved off the grid's symmetry: centred where the grid is, whole rings of cells
 // sit exactly at the fill threshold (4 of 8 samples inside), and rounding decides them (the
@@ -205,7 +205,7 @@ TEST(MuscleMesher, BodyParts3DMusclesAreValid) {
   }
 }
 
-// The issue's quality targets on two BodyParts3D neck muscles at 1.5 mm: left rectus capitis
+// The mesher's quality targets on two BodyParts3D neck muscles at 1.5 mm: left rectus capitis
 // posterior major (FJ1567) and right sternocleidomastoid (FJ1595): volume within 3 % of the
 // enclosed volume, none inverted, scaled Jacobian > 0.1 all and >= 0.3 for 99 %, boundary within
 // one size. (At 3 mm they miss the volume target; docs/geometry.md has every muscle.)

@@ -397,7 +397,7 @@ TEST(NeckCmm, RealMusclesMassAndLengthWithinTenPercent) {
   const Model model = read_wrapped(mesh.text(), mat.text(), "cmm_real");
   int hexa = 0;
   for (const auto& m : cmm_muscles) {
-    // Its target must be one of the (mass, length) pairs.
+    // Its target must be one of the KTH (mass, length) pairs of materials/muscles.csv.
     const Target* tg = nullptr;
     for (const auto& t : kTargets)
       if (std::abs(t.mass_g - m.target_mass_g) < 1e-9 && std::abs(t.length_mm - m.target_length_mm) < 1e-9) tg = &t;

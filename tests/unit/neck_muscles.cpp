@@ -38,30 +38,30 @@ struct Expected {
 };
 const Expected kExpected[25] = {
     {"rectus_capitis_posterior_major", 4.44, 61, 3 * 0.56},   // Barrett 3 x 0.56
-    {"obliquus_capitis_superior", 1.86, 51, 1.0},             // issue
+    {"obliquus_capitis_superior", 1.86, 51, 1.0},             // KTH list
     {"obliquus_capitis_inferior", 3.45, 51, 1.95},            // Barrett
-    {"rectus_capitis_posterior_minor", 1.66, 33, 1.0},        // issue
-    {"semispinalis_capitis", 57.2, 285, 8.6},                 // issue
+    {"rectus_capitis_posterior_minor", 1.66, 33, 1.0},        // KTH list
+    {"semispinalis_capitis", 57.2, 285, 8.6},                 // KTH list
     {"semispinalis_cervicis", 24.2, 200, 6 * 0.51},           // Barrett 6 x 0.51
-    {"longissimus_capitis", 16.6, 237, 2.5},                  // issue
+    {"longissimus_capitis", 16.6, 237, 2.5},                  // KTH list
     {"iliocostalis_cervicis", 4.8, 150, 4 * 0.26},            // Barrett 4 x 0.26
     {"multifidus", 55, 440, 6 * 0.15 + 2 * 0.20 + 2 * 0.40 + 1.10 + 1.30},  // AMMR
-    {"splenius_capitis", 36.0, 260, 4.5},                     // issue
+    {"splenius_capitis", 36.0, 260, 4.5},                     // KTH list
     {"splenius_cervicis", 17.0, 290, 2 * 0.715},              // Barrett 2 x 0.715
-    {"levator_scapulae", 49, 160, 3.1},                       // issue
-    {"trapezius", 226, 591, 13.7},                            // issue
+    {"levator_scapulae", 49, 160, 3.1},                       // KTH list
+    {"trapezius", 226, 591, 13.7},                            // KTH list
     {"rectus_capitis_anterior", 0.66, 33, 0.88},              // Barrett
-    {"rectus_capitis_lateralis", 1.1, 29, 0.9},               // issue
-    {"longus_colli", 10.5, 188, 1.4},                         // issue
-    {"longus_capitis", 9.0, 115, 1.7},                        // issue
+    {"rectus_capitis_lateralis", 1.1, 29, 0.9},               // KTH list
+    {"longus_colli", 10.5, 188, 1.4},                         // KTH list
+    {"longus_capitis", 9.0, 115, 1.7},                        // KTH list
     {"scalenus_anterior", 8.4, 115, 3 * 0.6267},              // Barrett 3 x 0.6267
-    {"scalenus_medius", 14.7, 139, 4.3},                      // issue
+    {"scalenus_medius", 14.7, 139, 4.3},                      // KTH list
     {"scalenus_posterior", 6.9, 84, 3 * 0.35},                // Barrett 3 x 0.35
-    {"sternocleidomastoid", 53.8, 229, 4.9},                  // issue
-    {"infrahyoid", 14.9, 105, 1.3},                           // issue
-    {"interspinales", 0, 0, 1.0},                             // issue
+    {"sternocleidomastoid", 53.8, 229, 4.9},                  // KTH list
+    {"infrahyoid", 14.9, 105, 1.3},                           // KTH list
+    {"interspinales", 0, 0, 1.0},                             // KTH list
     {"longissimus_cervicis", 0, 0, 4 * 0.3725},               // Barrett 4 x 0.3725
-    {"suprahyoid", 0, 0, 1.0},                                // issue
+    {"suprahyoid", 0, 0, 1.0},                                // KTH list
 };
 
 std::string slurp(const fs::path& p) {
@@ -133,7 +133,7 @@ void expect_error(const std::string& dir, const std::string& where, const std::s
 
 }  // namespace
 
-// The tables: 25 muscles x 2 sides in key order, the issue's names and targets, valid bones,
+// The tables: 25 muscles x 2 sides in key order, the KTH names and targets, valid bones,
 // left = mirror image of right.
 TEST(NeckMuscles, TablesHold25MusclesOnBothSidesMirrored) {
   const std::vector<Muscle> all = read_muscles(kRoot);

@@ -516,7 +516,7 @@ TEST(SolidBatch, ForcesAreMinusGradientOfEnergy) {
       const int npe = b.nodes_per_element();
       // Central differences, step 1e-5 h: truncation ~ (1e-5)^2 * (relative third derivative,
       // ~ (1/strain scale)^2 <= 1e2 for alpha = 12) ~ 1e-8; rounding ~ 1e-16 * Pi / step
-      // relative to f ~ Pi / h: ~ 1e-11. Both well under the 1e-6 acceptance.
+      // relative to f ~ Pi / h: ~ 1e-11. Both well under the 1e-6 tolerance.
       const double d = 1e-5 * h;
       double err = 0;
       for (int a = 0; a < npe; ++a)

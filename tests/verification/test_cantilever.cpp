@@ -1,4 +1,4 @@
-// Acceptance 7: nearly incompressible (PR 0.4999) muscle cantilever, ELFORM 2, uniform body
+// Nearly incompressible (PR 0.4999) muscle cantilever, ELFORM 2, uniform body
 // load, tip deflection within 5 % of Timoshenko beam theory -- no volumetric locking.
 //
 // Reference: Timoshenko cantilever under a uniform load q = rho g A,

@@ -1,4 +1,4 @@
-// Acceptance 9: the same deck run with 1 and with 2 OpenMP threads gives bitwise identical
+// The same deck run with 1 and with 2 OpenMP threads gives bitwise identical
 // positions, velocities, accelerations and energies.
 #include <gtest/gtest.h>
 

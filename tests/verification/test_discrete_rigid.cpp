@@ -1,4 +1,4 @@
-// Acceptance 3: discrete elements and rigid bodies, whole runs through read_deck + Simulation,
+// Discrete elements and rigid bodies, whole runs through read_deck + Simulation,
 // each against a closed form or a hand calculation written here.
 //
 //   a. spring-mass oscillator: T = 2 pi sqrt(m/k). Central difference: sin(w~ dt/2) = w dt/2,

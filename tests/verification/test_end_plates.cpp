@@ -1,4 +1,4 @@
-// Acceptance: solid muscle + Hill element in parallel between two rigid end plates.
+// Solid muscle + Hill element in parallel between two rigid end plates.
 //
 // An Ogden block (muscle parameters, PR 0.495), 20 x 5 x 5 mm, 8 x 2 x 2 ELFORM 1 hexa with
 // IHQ 4, lies along x. Its x = 0 face nodes are *CONSTRAINED_EXTRA_NODES_SET of bone A (a

@@ -1,5 +1,5 @@
 #include <algorithm>
-// Acceptance 6: hourglass control of the one-point hexahedron (ELFORM 1).
+// Hourglass control of the one-point hexahedron (ELFORM 1).
 //  a) an hourglass velocity pattern on a free block stays bounded with the stiffness forms
 //     (IHQ 4, 5, 6): KE + IE + HG never exceeds its initial value, the mode is resisted.
 //  b) cantilever bending under a slowly ramped body load: hourglass energy < 5 % of the internal

@@ -1,5 +1,5 @@
-// Acceptance 5 (patch test on a distorted mesh under an affine velocity field) and
-// acceptance 8 (objectivity: a stretched element rotated rigidly by 90 degrees).
+// The patch test on a distorted mesh under an affine velocity field, and
+// objectivity (a stretched element rotated rigidly by 90 degrees).
 #include <gtest/gtest.h>
 
 #include <cmath>

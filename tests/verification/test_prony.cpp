@@ -1,4 +1,4 @@
-// Acceptance 2: Prony-series viscoelasticity in uniaxial tension of a single nearly
+// Prony-series viscoelasticity in uniaxial tension of a single nearly
 // incompressible (PR 0.4999) muscle element: relaxation after a fast stretch and a constant
 // stretch rate, against the convolution integral evaluated here by Gauss quadrature.
 //

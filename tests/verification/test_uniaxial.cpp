@@ -1,4 +1,4 @@
-// Acceptance 1 and 10: quasi-static uniaxial tension of the muscle Ogden law (10 mm cube,
+// Quasi-static uniaxial tension of the muscle Ogden law (10 mm cube,
 // symmetry BCs, lateral faces free), single element and 4x4x4 block, ELFORM 1, 2 and wedges,
 // against the incompressible closed form (PR 0.4999) and an own compressible solution (PR 0.495).
 #include <gtest/gtest.h>
@@ -160,7 +160,7 @@ TEST_P(Uniaxial, OgdenMuscleAgainstClosedForm) {
               case_name(uc).c_str(), worst_el, worst_reac, worst_inc, worst_cauchy, worst_inertia,
               static_cast<long long>(r.sim->cycle()));
 
-  // Acceptance 10 (energy balance of a driven run) and own energy bookkeeping.
+  // Energy balance of a driven run and own energy bookkeeping.
   const neckdyn::Energies en = r.sim->energies();
   EXPECT_LT(std::fabs(en.energy_error), 0.005) << "energy_error " << en.energy_error;
   const double lam = r.x(probe)(0) / L;

@@ -1,4 +1,4 @@
-// Acceptance 3, 4 and 10: dilatational wave speed in a laterally constrained bar (1-D strain),
+// Dilatational wave speed in a laterally constrained bar (1-D strain),
 // free axial vibration of a fixed-free bar (period and energy conservation over 10 periods).
 #include <gtest/gtest.h>
 
