@@ -15,12 +15,10 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
-
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
+#include <variant>
 
 #include "neckdyn/materials/tensor.hpp"
+#include "neckdyn/simd/lanes.hpp"
 
 namespace neckdyn {
 namespace {
@@ -210,40 +208,21 @@ inline Sym6 mean_gradient_G0(int npe, const double* Bc) {
 // kLaneW lanes per GCC vector: every lane goes through the same vector instructions, so an
 // element's numbers do not depend on its lane (no arithmetic across lanes anywhere; the
 // transposes below only move numbers).
-typedef double LaneV __attribute__((vector_size(32)));
-typedef long long LaneM __attribute__((vector_size(32)));
-constexpr int kLaneW = 4;
-static_assert(sizeof(LaneV) == kLaneW * sizeof(double), "4 doubles per lane vector");
-static_assert(kOgdenLanes % kLaneW == 0, "a block is a whole number of vectors");
-
-inline LaneV lv_load(const double* p) {
-  LaneV r;
-  std::memcpy(&r, p, sizeof r);
-  return r;
-}
-inline void lv_store(double* p, LaneV a) { std::memcpy(p, &a, sizeof a); }
-inline LaneV lv_make(double a, double b, double c, double d) { return LaneV{a, b, c, d}; }
-
-inline LaneV lv_set(double a) { return LaneV{a, a, a, a}; }
-inline LaneV lv_sqrt(LaneV a) {
-  LaneV r = a;
-  for (int i = 0; i < kLaneW; ++i) r[i] = std::sqrt(a[i]);
-  return r;
-}
-inline LaneV lv_sel(LaneM m, LaneV a, LaneV b) { return m ? a : b; }
-// a finite (not NaN or inf): a * 0 is 0
-inline LaneM lv_finite(LaneV a) { return a * 0.0 == lv_set(0.0); }
+using simd::f64x4;
+using simd::m64x4;
+constexpr int kLaneW = simd::kWidth;
+static_assert(kPointLanes % kLaneW == 0, "a block is a whole number of vectors");
 
 // h_alpha . y for the four base vectors of kHourglassBase, from pair sums and differences
 // (16 adds instead of 28 multiply-adds per component). y0 = 0: y holds positions (velocities)
 // relative to node 1, so only y[1..7] are read.
-inline void lv_hourglass_modes(const LaneV y[8][3], LaneV hy[4][3]) {
+inline void lv_hourglass_modes(const f64x4 y[8][3], f64x4 hy[4][3]) {
   for (int d = 0; d < 3; ++d) {
-    const LaneV y1 = y[1][d];
-    const LaneV p2 = y[2][d] - y[3][d], s2 = y[2][d] + y[3][d];
-    const LaneV p3 = y[4][d] - y[5][d], s3 = y[4][d] + y[5][d];
-    const LaneV p4 = y[6][d] - y[7][d], s4 = y[6][d] + y[7][d];
-    const LaneV a = p2 - y1, b = p3 + p4, c = p4 - p3;  // a = p1 + p2 with p1 = -y1
+    const f64x4 y1 = y[1][d];
+    const f64x4 p2 = y[2][d] - y[3][d], s2 = y[2][d] + y[3][d];
+    const f64x4 p3 = y[4][d] - y[5][d], s3 = y[4][d] + y[5][d];
+    const f64x4 p4 = y[6][d] - y[7][d], s4 = y[6][d] + y[7][d];
+    const f64x4 a = p2 - y1, b = p3 + p4, c = p4 - p3;  // a = p1 + p2 with p1 = -y1
     hy[0][d] = (y1 + s4) - (s2 + s3);
     hy[1][d] = c - (y1 + p2);
     hy[2][d] = a + b;
@@ -252,16 +231,16 @@ inline void lv_hourglass_modes(const LaneV y[8][3], LaneV hy[4][3]) {
 }
 
 // g_a = sum_alpha h_alpha,a q_alpha for the eight nodes (the transpose of lv_hourglass_modes).
-inline void lv_hourglass_nodal(const LaneV q[4][3], LaneV g[8][3]) {
+inline void lv_hourglass_nodal(const f64x4 q[4][3], f64x4 g[8][3]) {
   for (int d = 0; d < 3; ++d) {
-    const LaneV t1 = q[0][d] + q[1][d], t2 = q[0][d] - q[1][d];
-    const LaneV t3 = q[2][d] - q[3][d], t4 = q[2][d] + q[3][d];
+    const f64x4 t1 = q[0][d] + q[1][d], t2 = q[0][d] - q[1][d];
+    const f64x4 t3 = q[2][d] - q[3][d], t4 = q[2][d] + q[3][d];
     g[0][d] = t1 + t3;
     g[1][d] = t2 - t3;
     g[2][d] = t3 - t1;
-    g[3][d] = (LaneV{} - t2) - t3;
+    g[3][d] = (f64x4{} - t2) - t3;
     g[4][d] = t4 - t1;
-    g[5][d] = (LaneV{} - t2) - t4;
+    g[5][d] = (f64x4{} - t2) - t4;
     g[6][d] = t1 + t4;
     g[7][d] = t2 - t4;
   }
@@ -271,19 +250,19 @@ inline void lv_hourglass_nodal(const LaneV q[4][3], LaneV g[8][3]) {
 // (load, insert into the upper half, unpack), which avoids the lane-crossing permutes of a 4 x 4
 // register transpose (8 micro-ops each on Zen 1). Pure data movement: no number changes.
 #if defined(__AVX__)
-inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, LaneV* out) {
+inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, f64x4* out) {
   int k = 0;
   for (; k + 2 <= m; k += 2) {
     const __m256d t0 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[0] + k)),
                                             _mm_loadu_pd(p[2] + k), 1);
     const __m256d t1 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[1] + k)),
                                             _mm_loadu_pd(p[3] + k), 1);
-    out[k] = (LaneV)_mm256_unpacklo_pd(t0, t1);
-    out[k + 1] = (LaneV)_mm256_unpackhi_pd(t0, t1);
+    out[k] = (f64x4)_mm256_unpacklo_pd(t0, t1);
+    out[k + 1] = (f64x4)_mm256_unpackhi_pd(t0, t1);
   }
-  if (k < m) out[k] = lv_make(p[0][k], p[1][k], p[2][k], p[3][k]);
+  if (k < m) out[k] = simd::make(p[0][k], p[1][k], p[2][k], p[3][k]);
 }
-inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
+inline void lv_lanes_to_rows(const f64x4* in, int m, double* const p[kLaneW]) {
   int k = 0;
   for (; k + 2 <= m; k += 2) {
     const __m256d lo = _mm256_unpacklo_pd((__m256d)in[k], (__m256d)in[k + 1]);
@@ -297,41 +276,19 @@ inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
     for (int i = 0; i < kLaneW; ++i) p[i][k] = in[k][i];
 }
 #else
-inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, LaneV* out) {
-  for (int k = 0; k < m; ++k) out[k] = lv_make(p[0][k], p[1][k], p[2][k], p[3][k]);
+inline void lv_rows_to_lanes(const double* const p[kLaneW], int m, f64x4* out) {
+  for (int k = 0; k < m; ++k) out[k] = simd::make(p[0][k], p[1][k], p[2][k], p[3][k]);
 }
-inline void lv_lanes_to_rows(const LaneV* in, int m, double* const p[kLaneW]) {
+inline void lv_lanes_to_rows(const f64x4* in, int m, double* const p[kLaneW]) {
   for (int k = 0; k < m; ++k)
     for (int i = 0; i < kLaneW; ++i) p[i][k] = in[k][i];
 }
 #endif
 // (x, y, z) of nodes n0..n3 (offsets of x) into three lane vectors
-inline void lv_gather3(const double* x, size_t n0, size_t n1, size_t n2, size_t n3, LaneV out[3]) {
+inline void lv_gather3(const double* x, size_t n0, size_t n1, size_t n2, size_t n3, f64x4 out[3]) {
   const double* const p[kLaneW] = {x + n0, x + n1, x + n2, x + n3};
   lv_rows_to_lanes(p, 3, out);
 }
-
-// Cube root of a > 0 on the lanes: exp(log(a) / 3) with glibc's libmvec (the same vector
-// functions the Ogden kernel uses), then one Newton step y -= (y - a / y^2) / 3, which brings
-// the few-ulp error of the exp-log form back to about 1 ulp. Scalar std::cbrt without libmvec.
-#if defined(__AVX2__) && defined(__GLIBC__) && !defined(NECKDYN_NO_LIBMVEC)
-}  // namespace
-extern "C" {
-__m256d _ZGVdN4v_log(__m256d);
-__m256d _ZGVdN4v_exp(__m256d);
-}
-namespace {
-inline LaneV lv_cbrt(LaneV a) {
-  const LaneV y = (LaneV)_ZGVdN4v_exp((__m256d)((LaneV)_ZGVdN4v_log((__m256d)a) * (1.0 / 3.0)));
-  return y - (y - a / (y * y)) * (1.0 / 3.0);
-}
-#else
-inline LaneV lv_cbrt(LaneV a) {
-  LaneV r = a;
-  for (int i = 0; i < kLaneW; ++i) r[i] = std::cbrt(a[i]);
-  return r;
-}
-#endif
 
 inline void prefetch_lines(const void* p, size_t bytes) {
   const char* c = static_cast<const char*>(p);
@@ -351,6 +308,8 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
   npe_ = wedge ? 6 : 8;
   npt_ = form_ == SolidFormulation::Hex1Point ? 1 : (wedge ? 6 : 8);
   const bool selective = form_ != SolidFormulation::Hex1Point;
+  const double mat_rho = std::visit([](const auto& m) { return m.density(); }, mat_);
+  const double mat_G0 = std::visit([](const auto& m) { return m.initial_shear_modulus(); }, mat_);
 
   // Integration points used to build the gradients (2x2x2 Gauss for both hex forms: exact
   // mean gradient and volume for trilinear geometry).
@@ -451,37 +410,37 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
         for (int i = 0; i < 3; ++i) hX_[static_cast<size_t>(e) * 12 + 3 * al + i] = hX(i);
       }
       if (hg_.ihq >= 4)  // stiffness: k = QM G0 V0 sum|B0|^2 / 24 (docs: matches full integration)
-        hgk_[e] = hg_.qm * mat_.G0 * V0 * sumB2 / 24.0;
+        hgk_[e] = hg_.qm * mat_G0 * V0 * sumB2 / 24.0;
       else  // viscous: c_hg = QM rho c V0^(2/3) / 4; c (current) is applied in compute()
-        hgk_[e] = hg_.qm * mat_.rho * std::cbrt(V0 * V0) / 4.0;
+        hgk_[e] = hg_.qm * mat_rho * std::cbrt(V0 * V0) / 4.0;
     }
   }
 
   if (!selective) {
     // The one-point hexa's mean gradients and h.X lane-major per block, [block][k][lane]; the
     // slots past the batch's end repeat the last block's first element (as its gathers do).
-    const int nblk = (ne + kOgdenLanes - 1) / kOgdenLanes;
-    AlignedVector<double> B(static_cast<size_t>(nblk) * 24 * kOgdenLanes),
-        H(static_cast<size_t>(nblk) * 12 * kOgdenLanes);
+    const int nblk = (ne + kPointLanes - 1) / kPointLanes;
+    AlignedVector<double> B(static_cast<size_t>(nblk) * 24 * kPointLanes),
+        H(static_cast<size_t>(nblk) * 12 * kPointLanes);
     for (int blk = 0; blk < nblk; ++blk)
-      for (int l = 0; l < kOgdenLanes; ++l) {
-        const int e = blk * kOgdenLanes + l < ne ? blk * kOgdenLanes + l : blk * kOgdenLanes;
+      for (int l = 0; l < kPointLanes; ++l) {
+        const int e = blk * kPointLanes + l < ne ? blk * kPointLanes + l : blk * kPointLanes;
         for (int k = 0; k < 24; ++k)
-          B[(static_cast<size_t>(blk) * 24 + k) * kOgdenLanes + l] = Bc_[static_cast<size_t>(e) * 24 + k];
+          B[(static_cast<size_t>(blk) * 24 + k) * kPointLanes + l] = Bc_[static_cast<size_t>(e) * 24 + k];
         for (int k = 0; k < 12; ++k)
-          H[(static_cast<size_t>(blk) * 12 + k) * kOgdenLanes + l] = hX_[static_cast<size_t>(e) * 12 + k];
+          H[(static_cast<size_t>(blk) * 12 + k) * kPointLanes + l] = hX_[static_cast<size_t>(e) * 12 + k];
       }
     Bc_.swap(B);
     hX_.swap(H);
   }
 
   if (selective) {
-    prony_h_.assign(static_cast<size_t>(ne) * npt_ * 6 * std::max(mat_.nprony, 0), 0.0);
+    hist_.assign(static_cast<size_t>(ne) * npt_ * history_size(), 0.0);
     S_prev_.assign(static_cast<size_t>(ne) * npt_, Sym6{});
     E_prev_.assign(static_cast<size_t>(ne) * npt_, Sym6{});
-  } else {  // lane-major per block of kOgdenLanes (the slots past the batch's end stay zero)
-    const size_t slots = static_cast<size_t>((ne + kOgdenLanes - 1) / kOgdenLanes) * kOgdenLanes;
-    prony_h_.assign(slots * 6 * std::max(mat_.nprony, 0), 0.0);
+  } else {  // lane-major per block of kPointLanes (the slots past the batch's end stay zero)
+    const size_t slots = static_cast<size_t>((ne + kPointLanes - 1) / kPointLanes) * kPointLanes;
+    hist_.assign(slots * history_size(), 0.0);
     S1_.assign(slots * 6, 0.0);
     E1_.assign(slots * 6, 0.0);
   }
@@ -493,7 +452,7 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
   // Force groups: runs of kGroupElements consecutive elements; each node a group touches gets
   // one row in that group, numbered in order of first appearance. For each row, the offsets
   // of its corners in the unit's force buffer ([element - first][npe][3]), in element order.
-  static_assert(kGroupElements % kOgdenLanes == 0, "a force group is whole blocks");
+  static_assert(kGroupElements % kPointLanes == 0, "a force group is whole blocks");
   static_assert(kGroupElements * kMaxNodes * 3 <= 65536, "buffer offsets fit 16 bits");
   const int ngroups = (ne + kGroupElements - 1) / kGroupElements;
   int32_t max_node = -1;
@@ -535,7 +494,13 @@ SolidBatch::SolidBatch(const SolidBatchInit& init, const double* X)
   sigma_.assign(form_ == SolidFormulation::Hex1Point ? 0 : ne, Sym6{});
 }
 
-double SolidBatch::node_mass(int e) const { return mat_.rho * V0_[e] / npe_; }
+double SolidBatch::node_mass(int e) const {
+  return std::visit([](const auto& m) { return m.density(); }, mat_) * V0_[e] / npe_;
+}
+
+int SolidBatch::history_size() const {
+  return std::visit([](const auto& m) { return m.history_size(); }, mat_);
+}
 
 void SolidBatch::set_mass_scale(int e, double factor) {
   if (dt_scale_.empty()) dt_scale_.assign(size(), 1.0);
@@ -565,7 +530,7 @@ Sym6 SolidBatch::cauchy_stress(int e, const double* x) const {
   if (!(J > 0.0) || !std::isfinite(J)) return Sym6{};
   Sym6 Sm;
   for (int c = 0; c < 6; ++c)
-    Sm[c] = S1_[(static_cast<size_t>(e / kOgdenLanes) * 6 + c) * kOgdenLanes + e % kOgdenLanes];
+    Sm[c] = S1_[(static_cast<size_t>(e / kPointLanes) * 6 + c) * kPointLanes + e % kPointLanes];
   double P[9];
   for (int i = 0; i < 3; ++i) {
     const double f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
@@ -588,8 +553,8 @@ void SolidBatch::mean_gradients(int e, double* B) const {
     std::memcpy(B, &Bc_[static_cast<size_t>(e) * npe_ * 3], sizeof(double) * npe_ * 3);
     return;
   }
-  const double* p = &Bc_[static_cast<size_t>(e / kOgdenLanes) * 24 * kOgdenLanes + e % kOgdenLanes];
-  for (int k = 0; k < 24; ++k) B[k] = p[k * kOgdenLanes];
+  const double* p = &Bc_[static_cast<size_t>(e / kPointLanes) * 24 * kPointLanes + e % kPointLanes];
+  for (int k = 0; k < 24; ++k) B[k] = p[k * kPointLanes];
 }
 
 void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) const {
@@ -608,53 +573,57 @@ void SolidBatch::element_steps(const double* x, std::vector<double>& dt_out) con
       dt_out[e] = 0.0;  // inverted or non-finite: no stable step
       continue;
     }
-    double tangent = 0;
-    if (!selective) {
-      tangent = ogden_isochoric(mat_, right_cauchy_green(Fm)).shear_tangent;
-    } else {
-      for (int g = 0; g < npt_; ++g) {
-        const Mat3 Fg =
-            gradient(npe_, xe, &B0_[(static_cast<size_t>(e) * npt_ + g) * npe_ * 3]);
-        tangent = std::max(tangent, ogden_isochoric(mat_, right_cauchy_green(Fg)).shear_tangent);
-      }
-    }
-    const double c = wave_speed(mat_, tangent);
-    const double l_e =
-        characteristic_length(sym_inverse(right_cauchy_green(Fm)),
-                              mean_gradient_G0(npe_, Bm),
-                              selective ? point_ratio_[e] : 1.0, mat_.K, tangent);
-    dt_out[e] = stable_step(l_e, c, 0.0, bv_);
+    std::visit(
+        [&](const auto& mat) {
+          double tangent = 0;
+          if (!selective) {
+            tangent = point_shear_tangent(mat, right_cauchy_green(Fm));
+          } else {
+            for (int g = 0; g < npt_; ++g) {
+              const Mat3 Fg =
+                  gradient(npe_, xe, &B0_[(static_cast<size_t>(e) * npt_ + g) * npe_ * 3]);
+              tangent = std::max(tangent, point_shear_tangent(mat, right_cauchy_green(Fg)));
+            }
+          }
+          const double c = mat.wave_speed(tangent);
+          const double l_e = characteristic_length(sym_inverse(right_cauchy_green(Fm)),
+                                                   mean_gradient_G0(npe_, Bm),
+                                                   selective ? point_ratio_[e] : 1.0,
+                                                   mat.bulk_modulus(), tangent);
+          dt_out[e] = stable_step(l_e, c, 0.0, bv_);
+        },
+        mat_);
   }
 }
 
 // ==== force pass ===========================================================================
 
-// One-point hexa, in blocks of kOgdenLanes elements, structure of arrays: lane l of every
-// scratch array is element e0 + l. Every stage (gather, kinematics, the Ogden point function,
-// Prony, pressure and bulk viscosity, forces, hourglass, results) runs on all lanes of the
-// block with the same vector code; lanes past the end of the batch repeat the block's first
-// element and are not written back. An element's numbers do not depend on its lane or block
+// One-point hexa, in blocks of kPointLanes elements, structure of arrays: lane l of every
+// scratch array is element e0 + l. Every stage (gather, kinematics, the material's point
+// function, stress and history, pressure and bulk viscosity, forces, hourglass, results) runs on
+// all lanes of the block with the same vector code; lanes past the end of the batch repeat the
+// block's first element and are not written back. An element's numbers do not depend on its lane or block
 // (lane-independent kernel), so the static split over threads changes nothing. Inverted or
 // non-finite elements run on with F = I in their lane and are not written back.
-void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt, int blk,
-                                    double* fout) {
-  constexpr int NL = kOgdenLanes;
+template <class Mat>
+void SolidBatch::compute_hex1_block(const Mat& mat, const double* x, const double* v, double dt,
+                                    int blk, double* fout) {
+  constexpr int NL = kPointLanes;
   constexpr int W = kLaneW;
-  using V = LaneV;
-  using M = LaneM;
+  using V = f64x4;
+  using M = m64x4;
   const int ne = size();
   const bool hg_on = hg_.qm != 0.0;
   const bool hg_stiff = hg_.ihq >= 4;
-  const int np = std::max(mat_.nprony, 0);
-  const PronyFactors& pf = prony_f_;
+  const int nh = mat.history_size();
   const int e0 = blk * NL;
   const int n = std::min(NL, ne - e0);
   int el[NL];
   for (int l = 0; l < NL; ++l) el[l] = e0 + (l < n ? l : 0);
   // lanes h..h+3 of a per-element array: one load when they are 4 consecutive elements
   const auto lanes_of = [&](const AlignedVector<double>& a, int h) {
-    return h + kLaneW <= n ? lv_load(&a[static_cast<size_t>(e0 + h)])
-                           : lv_make(a[el[h]], a[el[h + 1]], a[el[h + 2]], a[el[h + 3]]);
+    return h + kLaneW <= n ? simd::load(&a[static_cast<size_t>(e0 + h)])
+                           : simd::make(a[el[h]], a[el[h + 1]], a[el[h + 2]], a[el[h + 3]]);
   };
 
   // software prefetch of the next block's gradients, connectivity and h.X (moves no number)
@@ -668,27 +637,27 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
   const double* const Bb = &Bc_[static_cast<size_t>(blk) * 24 * NL];
   const double* const Hx = hg_on ? &hX_[static_cast<size_t>(blk) * 12 * NL] : nullptr;
   // kinematics -> stress stage, [component][lane]
-  LaneV Bk[NL / kLaneW][24];         // mean gradients B_a,j, per vector of lanes
+  f64x4 Bk[NL / kLaneW][24];         // mean gradients B_a,j, per vector of lanes
   alignas(64) double qk[12][NL];     // hourglass amplitudes q_alpha,d
   alignas(64) double hXk[12][NL];    // h_alpha . X
   alignas(64) double Fk[9][NL];      // F (identity in failed lanes)
   alignas(64) double Jk[NL], Jraw[NL], edk[NL], lbv[NL];
   alignas(64) double Ek[6][NL], Cik[6][NL];
-  OgdenLanes lanes;
+  PointLanes lanes;
   // results of the lanes past the batch's end (not written back) and per-element results of
   // blocks with a failed or missing lane (written back lane by lane)
   alignas(64) double fo[NL][24];     // nodal forces [a][i] of the lanes past the batch's end
   alignas(64) double worko[NL], ehgo[NL], dto[NL], fino[NL];
   bool direct_half[NL / W];
 
-  const V zero = lv_set(0.0), one = lv_set(1.0);
+  const V zero = simd::splat<f64x4>(0.0), one = simd::splat<f64x4>(1.0);
 
   // ---- gather and kinematics ----
   for (int h = 0; h < NL; h += W) {
     const int32_t* cn[W];
     for (int i = 0; i < W; ++i) cn[i] = nodes(el[h + i]);
     V* B = Bk[h / W];
-    for (int k = 0; k < 24; ++k) B[k] = lv_load(Bb + k * NL + h);
+    for (int k = 0; k < 24; ++k) B[k] = simd::load(Bb + k * NL + h);
     // gradients of the nodal positions relative to node 1 (sum_a B_a = 0): exact under a
     // rigid translation, no cancellation of large coordinates
     const size_t n0 = 3 * static_cast<size_t>(cn[0][0]), n1 = 3 * static_cast<size_t>(cn[1][0]),
@@ -736,12 +705,12 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     // (stiffness, y = x) or Fdot (viscous, y = v)
     if (hg_on) {
       V hx[12];
-      for (int k = 0; k < 12; ++k) hx[k] = lv_load(Hx + k * NL + h);
+      for (int k = 0; k < 12; ++k) hx[k] = simd::load(Hx + k * NL + h);
       const V* G = hg_stiff ? F : L;
       for (int al = 0; al < 4; ++al)
         for (int d = 0; d < 3; ++d) {
-          lv_store(hXk[3 * al + d] + h, hx[3 * al + d]);
-          lv_store(qk[3 * al + d] + h,
+          simd::store(hXk[3 * al + d] + h, hx[3 * al + d]);
+          simd::store(qk[3 * al + d] + h,
                    hy[al][d] - (G[3 * d] * hx[3 * al] + G[3 * d + 1] * hx[3 * al + 1] +
                                 G[3 * d + 2] * hx[3 * al + 2]));
         }
@@ -758,20 +727,20 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     cof[7] = F[2] * F[3] - F[0] * F[5];
     cof[8] = F[0] * F[4] - F[1] * F[3];
     V J = F[0] * cof[0] + F[1] * cof[1] + F[2] * cof[2];
-    lv_store(Jraw + h, J);
-    const M ok = lv_finite(J) & (J > zero);
+    simd::store(Jraw + h, J);
+    const M ok = simd::finite(J) & (J > zero);
     for (int c = 0; c < 9; ++c) {
       const V id = (c % 4 == 0) ? one : zero;
-      F[c] = lv_sel(ok, F[c], id);
-      cof[c] = lv_sel(ok, cof[c], id);
+      F[c] = simd::select(ok, F[c], id);
+      cof[c] = simd::select(ok, cof[c], id);
     }
-    J = lv_sel(ok, J, one);
+    J = simd::select(ok, J, one);
     // edot = tr(Fdot F^-1) = sum_ij Fdot_ij cof_ij / J
     V tr = L[0] * cof[0];
     for (int c = 1; c < 9; ++c) tr += L[c] * cof[c];
-    lv_store(edk + h, tr / J);
-    lv_store(Jk + h, J);
-    for (int c = 0; c < 9; ++c) lv_store(Fk[c] + h, F[c]);
+    simd::store(edk + h, tr / J);
+    simd::store(Jk + h, J);
+    for (int c = 0; c < 9; ++c) simd::store(Fk[c] + h, F[c]);
     // C = F^T F (Voigt xx yy zz xy yz zx), E = (C - I)/2, C^-1
     V C[6];
     C[0] = F[0] * F[0] + F[3] * F[3] + F[6] * F[6];
@@ -781,8 +750,8 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     C[4] = F[1] * F[2] + F[4] * F[5] + F[7] * F[8];
     C[5] = F[2] * F[0] + F[5] * F[3] + F[8] * F[6];
     for (int c = 0; c < 6; ++c) {
-      lv_store(lanes.C[c] + h, C[c]);
-      lv_store(Ek[c] + h, c < 3 ? 0.5 * (C[c] - 1.0) : 0.5 * C[c]);
+      simd::store(lanes.C[c] + h, C[c]);
+      simd::store(Ek[c] + h, c < 3 ? 0.5 * (C[c] - 1.0) : 0.5 * C[c]);
     }
     const V c00 = C[1] * C[2] - C[4] * C[4];
     const V c11 = C[0] * C[2] - C[5] * C[5];
@@ -791,75 +760,65 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     const V c12 = C[3] * C[5] - C[0] * C[4];
     const V c20 = C[3] * C[4] - C[1] * C[5];
     const V inv_det = one / (C[0] * c00 + C[3] * c01 + C[5] * c20);
-    lv_store(Cik[0] + h, c00 * inv_det);
-    lv_store(Cik[1] + h, c11 * inv_det);
-    lv_store(Cik[2] + h, c22 * inv_det);
-    lv_store(Cik[3] + h, c01 * inv_det);
-    lv_store(Cik[4] + h, c12 * inv_det);
-    lv_store(Cik[5] + h, c20 * inv_det);
+    simd::store(Cik[0] + h, c00 * inv_det);
+    simd::store(Cik[1] + h, c11 * inv_det);
+    simd::store(Cik[2] + h, c22 * inv_det);
+    simd::store(Cik[3] + h, c01 * inv_det);
+    simd::store(Cik[4] + h, c12 * inv_det);
+    simd::store(Cik[5] + h, c20 * inv_det);
   }
 
   // bulk-viscosity length cbrt(J V0), used only in compression (each lane's value is a
   // function of that lane's numbers alone: the vector cube root is lane-wise)
   for (int h = 0; h < NL; h += W) {
     const V V0 = lanes_of(V0_, h);
-    const V ed = lv_load(edk + h);
+    const V ed = simd::load(edk + h);
     if (((ed < zero)[0] | (ed < zero)[1] | (ed < zero)[2] | (ed < zero)[3]) == 0) {
-      lv_store(lbv + h, zero);
+      simd::store(lbv + h, zero);
       continue;
     }
-    lv_store(lbv + h, lv_sel(ed < zero, lv_cbrt(lv_load(Jk + h) * V0), zero));
+    simd::store(lbv + h, simd::select(ed < zero, simd::cbrt(simd::load(Jk + h) * V0), zero));
   }
 
-  // ---- material: isochoric Ogden on all lanes ----
-  ogden_isochoric_lanes(mat_, lanes);
+  // ---- material: the elastic point response on all lanes ----
+  mat.elastic_lanes(lanes);
 
   // ---- stress, forces, hourglass, results ----
-  // this block's Prony history [k][c][lane], PK2 and Green strain [c][lane] of the last pass
-  double* const Hb = prony_h_.data() + static_cast<size_t>(blk) * 6 * np * NL;
+  // this block's material history [k][lane], PK2 and Green strain [c][lane] of the last pass
+  double* const Hb = hist_.data() + static_cast<size_t>(blk) * nh * NL;
   double* const Sb = &S1_[static_cast<size_t>(blk) * 6 * NL];
   double* const Eb = &E1_[static_cast<size_t>(blk) * 6 * NL];
-  const V K = lv_set(mat_.K), rho = lv_set(mat_.rho);
+  const V rho = simd::splat<f64x4>(mat.density());
   for (int h = 0; h < NL; h += W) {
     const V V0 = lanes_of(V0_, h);
     V Sp[6], Ep[6];
     for (int c = 0; c < 6; ++c) {
-      Sp[c] = lv_load(Sb + c * NL + h);
-      Ep[c] = lv_load(Eb + c * NL + h);
+      Sp[c] = simd::load(Sb + c * NL + h);
+      Ep[c] = simd::load(Eb + c * NL + h);
     }
-    const V J = lv_load(Jk + h), ed = lv_load(edk + h);
-    const V tangent = lv_load(lanes.shear_tangent + h);
-    V E[6], dE[6], Sv[6];
+    const V J = simd::load(Jk + h), ed = simd::load(edk + h);
+    const V tangent = simd::load(lanes.shear_tangent + h);
+    V E[6], dE[6], Sel[6], Sd[6];
     for (int c = 0; c < 6; ++c) {
-      E[c] = lv_load(Ek[c] + h);
+      E[c] = simd::load(Ek[c] + h);
       dE[c] = E[c] - Ep[c];
-      Sv[c] = zero;
+      Sel[c] = simd::load(lanes.S[c] + h);
     }
-    // Prony recursion on the compact history (same arithmetic as prony_advance)
-    V hv[36];
-    if (np > 0) {
-      for (int k = 0; k < 6 * np; ++k) hv[k] = lv_load(Hb + k * NL + h);
-      for (int k = 0; k < np; ++k) {
-        const V decay = lv_set(pf.decay[k]), ramp = lv_set(pf.ramp[k]);
-        const V twoG = lv_set(2.0 * mat_.G[k]);
-        for (int c = 0; c < 6; ++c) {
-          V& hk = hv[6 * k + c];
-          hk = decay * hk + ramp * dE[c];
-          Sv[c] += twoG * hk;
-        }
-      }
-    }
-    const V cw = lv_sqrt((K + 4.0 / 3.0 * tangent) / rho);  // wave_speed()
+    // the material's stress and history update on the lanes' history (in registers)
+    V hv[Mat::kMaxHistory > 0 ? Mat::kMaxHistory : 1];
+    for (int k = 0; k < nh; ++k) hv[k] = simd::load(Hb + k * NL + h);
+    mat.stress(dE, Sel, hv, Sd);
+    const V cw = mat.wave_speed(tangent);
     const M comp = ed < zero;
-    const V lq = lv_load(lbv + h);
-    const V q = lv_sel(comp, rho * lq * (bv_.q1 * lq * ed * ed - bv_.q2 * cw * ed), zero);
-    const V p_vol = K * (J - 1.0);  // volumetric_dUdJ()
+    const V lq = simd::load(lbv + h);
+    const V q = simd::select(comp, rho * lq * (bv_.q1 * lq * ed * ed - bv_.q2 * cw * ed), zero);
+    const V p_vol = mat.pressure(J);
     const V s = J * (p_vol - q);
     V Sm[6];
-    for (int c = 0; c < 6; ++c) Sm[c] = (lv_load(lanes.S[c] + h) + Sv[c]) + s * lv_load(Cik[c] + h);
+    for (int c = 0; c < 6; ++c) Sm[c] = Sd[c] + s * simd::load(Cik[c] + h);
     V fin = Sm[0] * 0.0;  // 0: finite
     for (int c = 1; c < 6; ++c) fin += Sm[c] * 0.0;
-    lv_store(fino + h, fin);
+    simd::store(fino + h, fin);
     // The lane-major history (Prony terms, strain) advances in the lanes of elements that
     // passed the J check; of those, the lanes with a finite stress also keep their PK2 (a
     // select against the old values when not all W lanes did). Lanes past the batch's end
@@ -868,8 +827,8 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     // buffers, written back lane by lane below: the same numbers either way.
     M adv;
     {
-      const V Jr = lv_load(Jraw + h);
-      adv = lv_finite(Jr) & (Jr > zero);
+      const V Jr = simd::load(Jraw + h);
+      adv = simd::finite(Jr) & (Jr > zero);
       for (int i = 0; i < W; ++i)
         if (h + i >= n) adv[i] = 0;
     }
@@ -883,17 +842,17 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       // node rows by compute_unit once the unit is done
       rF[i] = h + i < n ? fout + 24 * (h + i) : fo[h + i];
     if (direct) {
-      for (int k = 0; k < 6 * np; ++k) lv_store(Hb + k * NL + h, hv[k]);
+      for (int k = 0; k < nh; ++k) simd::store(Hb + k * NL + h, hv[k]);
       for (int c = 0; c < 6; ++c) {
-        lv_store(Eb + c * NL + h, E[c]);  // Prony history has advanced to E
-        lv_store(Sb + c * NL + h, Sm[c]);
+        simd::store(Eb + c * NL + h, E[c]);  // Prony history has advanced to E
+        simd::store(Sb + c * NL + h, Sm[c]);
       }
     } else {
-      for (int k = 0; k < 6 * np; ++k)
-        lv_store(Hb + k * NL + h, lv_sel(adv, hv[k], lv_load(Hb + k * NL + h)));
+      for (int k = 0; k < nh; ++k)
+        simd::store(Hb + k * NL + h, simd::select(adv, hv[k], simd::load(Hb + k * NL + h)));
       for (int c = 0; c < 6; ++c) {
-        lv_store(Eb + c * NL + h, lv_sel(adv, E[c], Ep[c]));
-        lv_store(Sb + c * NL + h, lv_sel(good, Sm[c], Sp[c]));
+        simd::store(Eb + c * NL + h, simd::select(adv, E[c], Ep[c]));
+        simd::store(Sb + c * NL + h, simd::select(good, Sm[c], Sp[c]));
       }
     }
     // trapezoidal work V0 (S_prev + S)/2 : (E - E_prev)
@@ -907,7 +866,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     }
     // P = F S
     V F[9], P[9];
-    for (int c = 0; c < 9; ++c) F[c] = lv_load(Fk[c] + h);
+    for (int c = 0; c < 9; ++c) F[c] = simd::load(Fk[c] + h);
     for (int i = 0; i < 3; ++i) {
       const V f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
       P[3 * i] = f0 * Sm[0] + f1 * Sm[3] + f2 * Sm[5];
@@ -926,8 +885,8 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       const V coef = hg_stiff ? hk : hk * cw;
       V sq = zero;
       for (int al = 0; al < 4; ++al) {
-        const V q0 = lv_load(qk[3 * al] + h), q1 = lv_load(qk[3 * al + 1] + h),
-                q2 = lv_load(qk[3 * al + 2] + h);
+        const V q0 = simd::load(qk[3 * al] + h), q1 = simd::load(qk[3 * al + 1] + h),
+                q2 = simd::load(qk[3 * al + 2] + h);
         sq += q0 * q0 + q1 * q1 + q2 * q2;
         qc[al][0] = coef * q0;
         qc[al][1] = coef * q1;
@@ -936,7 +895,7 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
       ehg = hg_stiff ? 0.5 * hk * sq : ehg + coef * sq * dt;
       for (int al = 0; al < 4; ++al)
         for (int j = 0; j < 3; ++j) {
-          const V hxj = lv_load(hXk[3 * al + j] + h);
+          const V hxj = simd::load(hXk[3 * al + j] + h);
           for (int d = 0; d < 3; ++d) Q[3 * d + j] -= qc[al][d] * hxj;
         }
     }
@@ -962,23 +921,23 @@ void SolidBatch::compute_hex1_block(const double* x, const double* v, double dt,
     // stable step: l_e = 1/sqrt(2 C^-1 : G0), dt = l_e / (Qb + sqrt(Qb^2 + c^2))
     {
       V Ci[6];
-      for (int c = 0; c < 6; ++c) Ci[c] = lv_load(Cik[c] + h);
+      for (int c = 0; c < 6; ++c) Ci[c] = simd::load(Cik[c] + h);
       const V S = Ci[0] * G0[0] + Ci[1] * G0[1] + Ci[2] * G0[2] +
                   2.0 * (Ci[3] * G0[3] + Ci[4] * G0[4] + Ci[5] * G0[5]);
-      const V le = one / lv_sqrt(2.0 * S);
-      const V Qb = lv_sel(comp, bv_.q2 * cw + bv_.q1 * le * (zero - ed), zero);
-      const V dtv = le / (Qb + lv_sqrt(Qb * Qb + cw * cw));
+      const V le = one / simd::sqrt(2.0 * S);
+      const V Qb = simd::select(comp, bv_.q2 * cw + bv_.q1 * le * (zero - ed), zero);
+      const V dtv = le / (Qb + simd::sqrt(Qb * Qb + cw * cw));
       if (direct) {
         const size_t e = static_cast<size_t>(e0 + h);
-        lv_store(&eint_[e], lv_load(&eint_[e]) + work);
-        lv_store(&ehg_[e], ehg);
-        lv_store(&strain_[e], lv_load(lanes.log_lambda_max + h));
-        lv_store(&dt_[e], dtv);
+        simd::store(&eint_[e], simd::load(&eint_[e]) + work);
+        simd::store(&ehg_[e], ehg);
+        simd::store(&strain_[e], simd::load(lanes.log_lambda_max + h));
+        simd::store(&dt_[e], dtv);
         std::memset(&fail_[e], 0, W);
       } else {
-        lv_store(worko + h, work);
-        lv_store(ehgo + h, ehg);
-        lv_store(dto + h, dtv);
+        simd::store(worko + h, work);
+        simd::store(ehgo + h, ehg);
+        simd::store(dto + h, dtv);
       }
     }
   }
@@ -1012,18 +971,18 @@ void SolidBatch::add_node_forces(double* f) const {
     for (int d = 0; d < 3; ++d) f[3 * static_cast<size_t>(row_node_[r]) + d] += row_f_[3 * r + d];
 }
 
-// Selective reduced forms: per element, the Ogden point function on its 8 (6) points at once.
-void SolidBatch::compute_selective_block(const double* x, const double* v, double dt, int blk,
-                                         double* fout) {
+// Selective reduced forms: per element, the material point function on its 8 (6) points at once.
+template <class Mat>
+void SolidBatch::compute_selective_block(const Mat& mat, const double* x, const double* v,
+                                         double dt, int blk, double* fout) {
   (void)dt;
   const int ne = size();
-  const int np = std::max(mat_.nprony, 0);
-  const PronyFactors& prony_f = prony_f_;
-  const int e_end = std::min(ne, (blk + 1) * kOgdenLanes);
-  for (int e = blk * kOgdenLanes; e < e_end; ++e) {
+  const int nh = mat.history_size();
+  const int e_end = std::min(ne, (blk + 1) * kPointLanes);
+  for (int e = blk * kPointLanes; e < e_end; ++e) {
     const int32_t* conn = nodes(e);
     const double* Bm = &Bc_[static_cast<size_t>(e) * npe_ * 3];
-    double* fe = fout + static_cast<size_t>(e - blk * kOgdenLanes) * npe_ * 3;
+    double* fe = fout + static_cast<size_t>(e - blk * kPointLanes) * npe_ * 3;
     for (int k = 0; k < npe_ * 3; ++k) fe[k] = 0.0;
     const double V0 = V0_[e];
 
@@ -1056,15 +1015,15 @@ void SolidBatch::compute_selective_block(const double* x, const double* v, doubl
     const Sym6 Cm = right_cauchy_green(Fm);
     const Sym6 Em = green_lagrange(Fm);
     const Sym6 Cm_inv = sym_inverse(Cm);
-    const double p_vol = volumetric_dUdJ(mat_, Jm);
+    const double p_vol = mat.pressure(Jm);
 
-    // isochoric Ogden at all points at once (unused lanes: identity)
-    OgdenLanes lanes;
-    for (int g = 0; g < kOgdenLanes; ++g) {
+    // the elastic point response at all points at once (unused lanes: identity)
+    PointLanes lanes;
+    for (int g = 0; g < kPointLanes; ++g) {
       const Sym6 Cg = g < npt_ ? right_cauchy_green(Fg[g]) : sym_identity();
       for (int c = 0; c < 6; ++c) lanes.C[c][g] = Cg[c];
     }
-    ogden_isochoric_lanes(mat_, lanes);
+    mat.elastic_lanes(lanes);
 
     Mat3 tau_sum = Mat3::Zero();  // integral of Kirchhoff stress over the reference volume
     double tangent = 0, work = 0;
@@ -1076,10 +1035,10 @@ void SolidBatch::compute_selective_block(const double* x, const double* v, doubl
       tangent = std::max(tangent, lanes.shear_tangent[g]);
       double dE[6];
       for (int c = 0; c < 6; ++c) dE[c] = Eg[c] - E_prev_[ip][c];
-      Sym6 Sv{};
-      if (np > 0) prony_advance(mat_, prony_f, dE, &prony_h_[ip * 6 * np], Sv.data());
+      double Sel[6];
+      for (int c = 0; c < 6; ++c) Sel[c] = lanes.S[c][g];
       Sym6 Sg;
-      for (int c = 0; c < 6; ++c) Sg[c] = lanes.S[c][g] + Sv[c];
+      mat.stress(dE, Sel, hist_.data() + ip * nh, Sg.data());
       finite = finite && all_finite(Sg);
       const double w = w_[ip];
       const Mat3 Pg = pk1_from_pk2(Fg[g], Sg);
@@ -1090,8 +1049,8 @@ void SolidBatch::compute_selective_block(const double* x, const double* v, doubl
       E_prev_[ip] = Eg;
     }
     // volumetric + bulk viscosity once at the mean gradient: P = J (p - q) F^-T
-    const double c = wave_speed(mat_, tangent);
-    const double q = bulk_viscosity_q(mat_.rho, l_bv, edot, c, bv_);
+    const double c = mat.wave_speed(tangent);
+    const double q = bulk_viscosity_q(mat.density(), l_bv, edot, c, bv_);
     const double pq = p_vol - q;
     const Sym6 Sm = sym_scale(Jm * pq, Cm_inv);
     finite = finite && std::isfinite(pq);
@@ -1111,8 +1070,9 @@ void SolidBatch::compute_selective_block(const double* x, const double* v, doubl
     sigma_[e] = mat_to_sym(tau_sum / (Jm * V0));
     strain_[e] = max_principal_log_strain_of(Cm);
     const double l_e =
-        characteristic_length(Cm_inv, mean_gradient_G0(npe_, Bm), point_ratio_[e], mat_.K, tangent);
-    dt_[e] = stable_step(l_e, wave_speed(mat_, tangent), edot, bv_);
+        characteristic_length(Cm_inv, mean_gradient_G0(npe_, Bm), point_ratio_[e],
+                              mat.bulk_modulus(), tangent);
+    dt_[e] = stable_step(l_e, mat.wave_speed(tangent), edot, bv_);
     fail_[e] = 0;
   }
 }
@@ -1123,7 +1083,7 @@ double SolidBatch::bytes_per_element() const {
     return static_cast<double>(vec.size() * sizeof(typename std::decay_t<decltype(vec)>::value_type));
   };
   const double total = b(element_) + b(conn_) + b(V0_) + b(B0_) + b(w_) + b(Bc_) + b(hX_) +
-                       b(hgk_) + b(prony_h_) + b(S_prev_) + b(E_prev_) + b(S1_) + b(E1_) +
+                       b(hgk_) + b(hist_) + b(S_prev_) + b(E_prev_) + b(S1_) + b(E1_) +
                        b(Sm_prev_) + b(Em_prev_) + b(force_) + b(corner_off_) + b(row_count_) +
                        b(group_row0_) + b(row_node_) + b(row_f_) + b(eint_) + b(ehg_) +
                        b(strain_) + b(dt_) + b(point_ratio_) + b(dt_scale_) + b(fail_) +
@@ -1133,7 +1093,9 @@ double SolidBatch::bytes_per_element() const {
 
 int SolidBatch::work_units() const { return static_cast<int>(unit_result_.size()); }
 
-void SolidBatch::begin_pass(double dt) { prony_f_ = prony_factors(mat_, dt); }
+void SolidBatch::begin_pass(double dt) {
+  std::visit([dt](auto& m) { m.begin_pass(dt); }, mat_);
+}
 
 void SolidBatch::compute_unit(const double* x, const double* v, double dt, int u) {
   // The unit's element forces go to a buffer first ([element][npe][3], 24 kB: L1/L2); once
@@ -1143,13 +1105,17 @@ void SolidBatch::compute_unit(const double* x, const double* v, double dt, int u
   alignas(64) double buf[kGroupElements * 24];
   const int e0 = u * kGroupElements, e1 = std::min(size(), e0 + kGroupElements);
   const int nf = 3 * npe_;
-  for (int blk = e0 / kOgdenLanes; blk * kOgdenLanes < e1; ++blk) {
-    double* fout = buf + static_cast<size_t>(blk * kOgdenLanes - e0) * nf;
-    if (form_ == SolidFormulation::Hex1Point)
-      compute_hex1_block(x, v, dt, blk, fout);
-    else
-      compute_selective_block(x, v, dt, blk, fout);
-  }
+  std::visit(
+      [&](const auto& mat) {
+        for (int blk = e0 / kPointLanes; blk * kPointLanes < e1; ++blk) {
+          double* fout = buf + static_cast<size_t>(blk * kPointLanes - e0) * nf;
+          if (form_ == SolidFormulation::Hex1Point)
+            compute_hex1_block(mat, x, v, dt, blk, fout);
+          else
+            compute_selective_block(mat, x, v, dt, blk, fout);
+        }
+      },
+      mat_);
   // The unit's share of the pass reductions (end_pass combines the units in order, so the
   // result is that of one loop over the elements, on any number of threads); a failed element
   // contributes no force.

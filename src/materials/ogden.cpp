@@ -7,12 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
-
 #include "neckdyn/materials/tensor.hpp"
 #include "neckdyn/model/model.hpp"
+#include "neckdyn/simd/lanes.hpp"
 
 namespace neckdyn {
 
@@ -47,109 +44,15 @@ OgdenParams make_elastic_params(const MatElastic& m) {
   return p;
 }
 
-// ---- vector math on the lanes ---------------------------------------------------------------
-// The kernel works on all kOgdenLanes = 8 lanes at once, as two 4-wide GCC vectors (one AVX
-// register each) in the type V below: every intermediate stays in registers, the two halves are
-// two independent dependency chains (the kernel is latency-bound), and each operation is the same
-// element-wise IEEE operation on every lane, so a lane's result depends on its C only.
-// Transcendentals: glibc's libmvec (AVX2 variants, <= 4 ulp, in practice ~2 ulp measured) when
-// available: the same function for every lane and call, so results are deterministic; scalar
-// libm otherwise.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wpsabi"  // internal inline helpers pass vectors by value
-#endif
+// ---- the lanes ------------------------------------------------------------------------------
+// The kernel works on all kOgdenLanes = 8 lanes at once as simd::f64x8 (two AVX registers):
+// every intermediate stays in registers, the two halves are two independent dependency chains
+// (the kernel is latency-bound), and each operation is the same element-wise IEEE operation on
+// every lane, so a lane's result depends on its C only (neckdyn/simd/lanes.hpp).
 namespace {
 static_assert(kOgdenLanes == 8, "the lane kernel is written for 8 lanes");
-typedef double V4 __attribute__((vector_size(32)));
-typedef long long M4 __attribute__((vector_size(32)));  // comparison masks
-
-struct V {  // lanes 0-3 in a, 4-7 in b
-  V4 a, b;
-};
-struct M {
-  M4 a, b;
-};
-inline V splat(double x) { return V{V4{x, x, x, x}, V4{x, x, x, x}}; }
-inline V ld(const double* p) {
-  V v;
-  __builtin_memcpy(&v.a, p, sizeof v.a);
-  __builtin_memcpy(&v.b, p + 4, sizeof v.b);
-  return v;
-}
-inline void st(double* p, V v) {
-  __builtin_memcpy(p, &v.a, sizeof v.a);
-  __builtin_memcpy(p + 4, &v.b, sizeof v.b);
-}
-#define NECKDYN_BINOP(op)                                                              \
-  inline V operator op(V x, V y) { return V{x.a op y.a, x.b op y.b}; }                 \
-  inline V operator op(V x, double y) { return V{x.a op y, x.b op y}; }                \
-  inline V operator op(double x, V y) { return V{x op y.a, x op y.b}; }
-NECKDYN_BINOP(+)
-NECKDYN_BINOP(-)
-NECKDYN_BINOP(*)
-NECKDYN_BINOP(/)
-#undef NECKDYN_BINOP
-#define NECKDYN_CMP(op)                                                                \
-  inline M operator op(V x, V y) { return M{x.a op y.a, x.b op y.b}; }                 \
-  inline M operator op(V x, double y) { return M{x.a op y, x.b op y}; }
-NECKDYN_CMP(<)
-NECKDYN_CMP(<=)
-NECKDYN_CMP(>)
-NECKDYN_CMP(!=)
-#undef NECKDYN_CMP
-inline V operator-(V x) { return V{-x.a, -x.b}; }
-inline V& operator+=(V& x, V y) { return x = x + y; }
-inline M operator&(M x, M y) { return M{x.a & y.a, x.b & y.b}; }
-inline M operator~(M x) { return M{~x.a, ~x.b}; }
-inline V sel(M m, V x, V y) { return V{m.a ? x.a : y.a, m.b ? x.b : y.b}; }  // m ? x : y
-inline V vabs(V x) {
-  return V{(V4)((M4)x.a & 0x7fffffffffffffffLL), (V4)((M4)x.b & 0x7fffffffffffffffLL)};
-}
-inline V vmax(V x, V y) { return sel(x > y, x, y); }
-inline V vmin(V x, V y) { return sel(x > y, y, x); }
-
-#if defined(__AVX__)
-inline V vsqrt(V x) {
-  return V{(V4)_mm256_sqrt_pd((__m256d)x.a), (V4)_mm256_sqrt_pd((__m256d)x.b)};
-}
-#else
-inline V vsqrt(V x) {
-  for (int k = 0; k < 4; ++k) {
-    x.a[k] = std::sqrt(x.a[k]);
-    x.b[k] = std::sqrt(x.b[k]);
-  }
-  return x;
-}
-#endif
-
-#if defined(__AVX2__) && defined(__GLIBC__) && !defined(NECKDYN_NO_LIBMVEC)
-}  // namespace
-extern "C" {
-__m256d _ZGVdN4v_log(__m256d);
-__m256d _ZGVdN4v_expm1(__m256d);
-__m256d _ZGVdN4v_acos(__m256d);
-__m256d _ZGVdN4v_cos(__m256d);
-}
-namespace {
-#define NECKDYN_VMATH(name)                                                            \
-  inline V v_##name(V x) {                                                             \
-    return V{(V4)_ZGVdN4v_##name((__m256d)x.a), (V4)_ZGVdN4v_##name((__m256d)x.b)};    \
-  }
-#else
-#define NECKDYN_VMATH(name)                                                            \
-  inline V v_##name(V x) {                                                             \
-    for (int k = 0; k < 4; ++k) {                                                      \
-      x.a[k] = std::name(x.a[k]);                                                      \
-      x.b[k] = std::name(x.b[k]);                                                      \
-    }                                                                                  \
-    return x;                                                                          \
-  }
-#endif
-NECKDYN_VMATH(log)
-NECKDYN_VMATH(expm1)
-NECKDYN_VMATH(acos)
-NECKDYN_VMATH(cos)
-#undef NECKDYN_VMATH
+using V = simd::f64x8;
+using M = simd::m64x8;
 
 // (1 + y)^n - 1 for an integer n, 1 <= n <= 32, on the "minus one" form (full relative accuracy
 // at small y, no cancellation): squaring is (1 + y)^2 - 1 = y y + 2 y, a product of two factors
@@ -235,8 +138,9 @@ void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
   const int nt = p.nterms;
   const TermPlan& plan = term_plan(p);
   const int *base = plan.base, *power = plan.power, *order = plan.order;
-  const V C0 = ld(L.C[0]), C1 = ld(L.C[1]), C2 = ld(L.C[2]), C3 = ld(L.C[3]), C4 = ld(L.C[4]),
-          C5 = ld(L.C[5]);
+  const V C0 = simd::load8(L.C[0]), C1 = simd::load8(L.C[1]), C2 = simd::load8(L.C[2]),
+          C3 = simd::load8(L.C[3]), C4 = simd::load8(L.C[4]),
+          C5 = simd::load8(L.C[5]);
   // Deviator B = C - tr(C)/3 I, written 3 B_ii = (C_ii - C_jj) + (C_ii - C_kk) (no rounded
   // mean is subtracted), scaled by 1/p, p = sqrt(tr(B^2)/6): eigenvalues 2 cos(phi + 2 pi k/3),
   // phi = acos(det(B/p)/2)/3. With P = 9 tr(B^2) = sum (3 B_ii)^2 + 18 sum C_ij^2: Bn = B/p,
@@ -246,16 +150,16 @@ void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
   // (Nearly) isotropic C (p <= 1e-150 tr(C)/3): any basis is an eigenbasis; Bn = 0 leads to the
   // coordinate axes.
   const V ttr = 1e-150 * (C0 + C1 + C2);
-  const V zero = splat(0.0);
-  const V k = sel(P > 6.0 * (ttr * ttr), vsqrt(6.0 / P), zero);
+  const V zero = simd::splat8(0.0);
+  const V k = simd::select(P > 6.0 * (ttr * ttr), simd::sqrt(6.0 / P), zero);
   const V k3 = 3.0 * k;
   const V n0 = d0 * k, n1 = d1 * k, n2 = d2 * k, n3 = C3 * k3, n4 = C4 * k3, n5 = C5 * k3;
   const V det = n0 * (n1 * n2 - n4 * n4) - n3 * (n3 * n2 - n4 * n5) + n5 * (n3 * n4 - n1 * n5);
   const V r = 0.5 * det;
   // phi / 3 in [0, pi/3] (the product by 1/3 is far below acos's own error)
-  const V ph = v_acos(vmin(vmax(r, splat(-1.0)), splat(1.0))) * (1.0 / 3.0);
+  const V ph = simd::acos(simd::min(simd::max(r, simd::splat8(-1.0)), simd::splat8(1.0))) * (1.0 / 3.0);
   // The most isolated root: the largest (phi <= pi/6) or the smallest; gap >= half the spread.
-  const V iso = 2.0 * v_cos(sel(ph <= kPi / 6.0, ph, ph + 2.0 * kPi / 3.0));
+  const V iso = 2.0 * simd::cos(simd::select(ph <= kPi / 6.0, ph, ph + 2.0 * kPi / 3.0));
 
   // Rows of Bn - iso I span the plane orthogonal to the isolated eigenvector: cross products.
   const V m0 = n0 - iso, m1 = n1 - iso, m2 = n2 - iso;
@@ -267,19 +171,21 @@ void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
           ne = e0 * e0 + e1 * e1 + e2 * e2;
   V v0 = a0, v1 = a1, v2 = a2, nv = na;
   const M sc = nc > nv;
-  v0 = sel(sc, c0, v0); v1 = sel(sc, c1, v1); v2 = sel(sc, c2, v2); nv = sel(sc, nc, nv);
+  v0 = simd::select(sc, c0, v0); v1 = simd::select(sc, c1, v1);
+  v2 = simd::select(sc, c2, v2); nv = simd::select(sc, nc, nv);
   const M se = ne > nv;
-  v0 = sel(se, e0, v0); v1 = sel(se, e1, v1); v2 = sel(se, e2, v2); nv = sel(se, ne, nv);
-  const V inv_v = 1.0 / vsqrt(nv);
+  v0 = simd::select(se, e0, v0); v1 = simd::select(se, e1, v1);
+  v2 = simd::select(se, e2, v2); nv = simd::select(se, ne, nv);
+  const V inv_v = 1.0 / simd::sqrt(nv);
   const V z0 = v0 * inv_v, z1 = v1 * inv_v, z2 = v2 * inv_v;  // isolated eigenvector
   // u orthogonal to z: e_k x z with k the axis least aligned with z (|u|^2 in [2/3, 1], not
   // normalised); w = z x u, |w| = |u|.
-  const V az0 = vabs(z0), az1 = vabs(z1), az2 = vabs(z2);
+  const V az0 = simd::abs(z0), az1 = simd::abs(z1), az2 = simd::abs(z2);
   const M k0 = (az0 <= az1) & (az0 <= az2);
   const M k1 = ~k0 & (az1 <= az2);
-  const V u0 = sel(k0, zero, sel(k1, z2, -z1));
-  const V u1 = sel(k0, -z2, sel(k1, zero, z0));
-  const V u2 = sel(k0, z1, sel(k1, -z0, zero));
+  const V u0 = simd::select(k0, zero, simd::select(k1, z2, -z1));
+  const V u1 = simd::select(k0, -z2, simd::select(k1, zero, z0));
+  const V u2 = simd::select(k0, z1, simd::select(k1, -z0, zero));
   const V w0 = z1 * u2 - z2 * u1, w1 = z2 * u0 - z0 * u2, w2 = z0 * u1 - z1 * u0;
   // 2 x 2 block [A Bo; Bo D] of Bn in (u, w) (times |u|^2) and its Jacobi rotation:
   // t = tan(theta) = sign(zeta) / (|zeta| + sqrt(1 + zeta^2)), zeta = (D - A) / (2 Bo) = h/g, is
@@ -296,9 +202,10 @@ void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
   const V hg2 = h * h + g * g;
   // No rotation where the block is diagonal (Bo = 0) or the pair equal to 1e-100 (any basis).
   const M rot = (g != 0.0) & (hg2 > 1e-200);
-  const V den = sel(rot, vabs(h) + vsqrt(hg2), splat(1.0));
-  const V ag = vabs(g);
-  const V s = sel(rot, sel(h * g < 0.0, -ag, ag), zero);  // sign(zeta), zeta = +-0 counts as +
+  const V den = simd::select(rot, simd::abs(h) + simd::sqrt(hg2), simd::splat8(1.0));
+  const V ag = simd::abs(g);
+  // sign(zeta), zeta = +-0 counts as +
+  const V s = simd::select(rot, simd::select(h * g < 0.0, -ag, ag), zero);
   const V x0 = den * u0 - s * w0, x1 = den * u1 - s * w1, x2 = den * u2 - s * w2;
   const V y0 = s * u0 + den * w0, y1 = s * u1 + den * w1, y2 = s * u2 + den * w2;
   // Eigenvalues of C as Rayleigh quotients (backward error ~eps |C|, positive).
@@ -309,7 +216,7 @@ void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
   const V qx = quad(x0, x1, x2), qy = quad(y0, y1, y2);  // x^T C x, y^T C y
   const V cz = quad(z0, z1, z2);
   const V cx = qx / (x0 * x0 + x1 * x1 + x2 * x2), cy = qy / (y0 * y0 + y1 * y1 + y2 * y2);
-  const V lx = v_log(cx), ly = v_log(cy), lz = v_log(cz);
+  const V lx = simd::log(cx), ly = simd::log(cy), lz = simd::log(cz);
 
   // log lbar_i = e_i in difference form (equal stretches give exactly equal values):
   // e_i = ((l_i - l_j) + (l_i - l_k))/3 with l = log(c)/2, i.e. e_i = f_i / 6. Then the terms:
@@ -325,8 +232,8 @@ void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
     V M0, M1, M2;
     if (b < 0) {
       const double a6 = a / 6.0;
-      M0 = v_expm1(a6 * fx);
-      M1 = v_expm1(a6 * fy);
+      M0 = simd::expm1(a6 * fx);
+      M1 = simd::expm1(a6 * fy);
       // lbar_x lbar_y lbar_z = 1 (e_x + e_y + e_z = 0): 1 + m_z = 1/((1 + m_x)(1 + m_y)), on the
       // minus-one form. z is the isolated (largest |e|) stretch, so its m keeps full relative
       // accuracy; the pair x, y that may coincide keeps the same formula for both.
@@ -349,31 +256,32 @@ void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L) {
     Ty += mu * ((M1 - M2) + (M1 - M0));
     Tz += mu * ((M2 - M0) + (M2 - M1));
     W += mu_a * (M0 + M1 + M2);
-    Gt += half_mua * (1.0 + vmax(vmax(M0, M1), M2));
+    Gt += half_mua * (1.0 + simd::max(simd::max(M0, M1), M2));
   }
   // S = sum_i tau_i / c_i N_i (x) N_i; for the unnormalised x, y: tau / (x^T C x) x (x) x.
   const V sx = Tx / (3.0 * qx), sy = Ty / (3.0 * qy), sz = Tz / (3.0 * cz);
   const V px0 = sx * x0, px1 = sx * x1, px2 = sx * x2;
   const V py0 = sy * y0, py1 = sy * y1, py2 = sy * y2;
   const V pz0 = sz * z0, pz1 = sz * z1, pz2 = sz * z2;
-  st(L.S[0], px0 * x0 + py0 * y0 + pz0 * z0);
-  st(L.S[1], px1 * x1 + py1 * y1 + pz1 * z1);
-  st(L.S[2], px2 * x2 + py2 * y2 + pz2 * z2);
-  st(L.S[3], px0 * x1 + py0 * y1 + pz0 * z1);
-  st(L.S[4], px1 * x2 + py1 * y2 + pz1 * z2);
-  st(L.S[5], px2 * x0 + py2 * y0 + pz2 * z0);
-  st(L.W, W);
+  simd::store8(L.S[0], px0 * x0 + py0 * y0 + pz0 * z0);
+  simd::store8(L.S[1], px1 * x1 + py1 * y1 + pz1 * z1);
+  simd::store8(L.S[2], px2 * x2 + py2 * y2 + pz2 * z2);
+  simd::store8(L.S[3], px0 * x1 + py0 * y1 + pz0 * z1);
+  simd::store8(L.S[4], px1 * x2 + py1 * y2 + pz1 * z2);
+  simd::store8(L.S[5], px2 * x0 + py2 * y0 + pz2 * z0);
+  simd::store8(L.W, W);
   // Material part bound plus the largest principal isochoric Kirchhoff stress (initial-stress
   // term of the acoustic tensor; max |tau_i| = max |T_i| / 3). At C = I: G0.
-  st(L.shear_tangent, Gt + vmax(vmax(vabs(Tx), vabs(Ty)), vabs(Tz)) * (1.0 / 3.0));
+  simd::store8(L.shear_tangent,
+               Gt + simd::max(simd::max(simd::abs(Tx), simd::abs(Ty)), simd::abs(Tz)) * (1.0 / 3.0));
   // stretches, descending (exact sorting network)
-  const V hi01 = vmax(cx, cy), lo01 = vmin(cx, cy);
-  const V hi = vmax(hi01, cz), t = vmin(hi01, cz);
-  const V mid = vmax(lo01, t), lo = vmin(lo01, t);
-  st(L.log_lambda_max, 0.5 * vmax(vmax(lx, ly), lz));  // log is monotonic
-  st(L.lambda[0], vsqrt(hi));
-  st(L.lambda[1], vsqrt(mid));
-  st(L.lambda[2], vsqrt(lo));
+  const V hi01 = simd::max(cx, cy), lo01 = simd::min(cx, cy);
+  const V hi = simd::max(hi01, cz), t = simd::min(hi01, cz);
+  const V mid = simd::max(lo01, t), lo = simd::min(lo01, t);
+  simd::store8(L.log_lambda_max, 0.5 * simd::max(simd::max(lx, ly), lz));  // log is monotonic
+  simd::store8(L.lambda[0], simd::sqrt(hi));
+  simd::store8(L.lambda[1], simd::sqrt(mid));
+  simd::store8(L.lambda[2], simd::sqrt(lo));
 }
 
 OgdenIso ogden_isochoric(const OgdenParams& p, const Sym6& C) {
@@ -430,5 +338,8 @@ Sym6 prony_update(const OgdenParams& p, const Sym6& E_new, double dt, PronyState
 double wave_speed(const OgdenParams& p, double shear_tangent) {
   return std::sqrt((p.K + 4.0 / 3.0 * shear_tangent) / p.rho);
 }
+
+OgdenMaterial make_solid_material(const MatOgden& m) { return OgdenMaterial(make_ogden_params(m)); }
+OgdenMaterial make_solid_material(const MatElastic& m) { return OgdenMaterial(make_elastic_params(m)); }
 
 }  // namespace neckdyn

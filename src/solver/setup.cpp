@@ -19,9 +19,8 @@ SolidFormulation formulation_of(const SectionSolid& sec, SolidShape shape) {
   return sec.elform == 2 ? SolidFormulation::HexSelectiveReduced : SolidFormulation::Hex1Point;
 }
 
-OgdenParams kernel_params(const Material& m) {
-  if (auto* o = std::get_if<MatOgden>(&m.data)) return make_ogden_params(*o);
-  if (auto* e = std::get_if<MatElastic>(&m.data)) return make_elastic_params(*e);
+SolidMaterial kernel_params(const Material& m) {
+  if (std::optional<SolidMaterial> s = solid_material_of(m.data)) return *s;
   throw SetupError(fmt::format("{}:{}: material {} ({}) cannot be used for solid elements", m.loc.file,
                                m.loc.line, m.id, m.keyword));
 }

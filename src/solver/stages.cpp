@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "neckdyn/simd/lanes.hpp"
 #include "simulation_impl.hpp"
 
 namespace neckdyn {
@@ -325,8 +326,7 @@ void Simulation::Impl::assemble() {
     }
     // the three quotients f_d / m in one vector division (the same IEEE quotients as three
     // scalar divisions, a third of the divider's time)
-    typedef double Div4 __attribute__((vector_size(32)));
-    const Div4 q = Div4{f[0], f[1], f[2], 0.0} / mass[i];
+    const simd::f64x4 q = simd::make(f[0], f[1], f[2], 0.0) / mass[i];
     for (int d = 0; d < 3; ++d) {
       force[3 * i + d] = f[d];
       a[3 * i + d] = dof_kind[3 * i + d] == kFree ? q[d] : 0.0;

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "neckdyn/materials/ogden.hpp"
+#include "neckdyn/materials/solid_material.hpp"
 
 namespace neckdyn {
 
@@ -70,7 +70,7 @@ struct BulkViscosityParams {
 
 struct SolidBatchInit {
   SolidFormulation form = SolidFormulation::Hex1Point;
-  OgdenParams mat;
+  SolidMaterial mat;  // its whole point response (solid_material.hpp)
   HourglassControl hg;
   BulkViscosityParams bv;
   std::vector<int32_t> element;                // index of each element in Model::solids
@@ -123,7 +123,7 @@ class SolidBatch {
   // neck models have dozens of parts of a few hundred elements each): begin_pass(dt), then
   // compute_unit(u) for every u < work_units() in any order and on any thread, then end_pass()
   // (serial reductions). A unit is one force group: kGroupElements consecutive elements (fewer
-  // at the end of the batch), computed in blocks of kOgdenLanes, whose forces are summed into
+  // at the end of the batch), computed in blocks of kPointLanes, whose forces are summed into
   // the group's own node rows in element order. No two units write the same memory, and an
   // element's numbers do not depend on which thread computes its unit.
   int work_units() const;
@@ -156,7 +156,7 @@ class SolidBatch {
 
  private:
   SolidFormulation form_;
-  OgdenParams mat_;
+  SolidMaterial mat_;  // with its per-pass factors (begin_pass)
   HourglassControl hg_;
   BulkViscosityParams bv_;
   int npe_ = 8;   // nodes per element
@@ -171,9 +171,9 @@ class SolidBatch {
   AlignedVector<double> Bc_;
   AlignedVector<double> hX_;       // Hex1Point only: h_alpha . X [block][4][3][lane]: gamma from Bc_
   AlignedVector<double> hgk_;      // [e] stiffness k (IHQ 4-6) or QM rho V0^(2/3)/4 (IHQ 1-3)
-  // Prony history, only the terms used: selective forms [e][pt][nprony][6]; the one-point hexa
-  // lane-major per block of kOgdenLanes elements, [block][nprony][6][lane] (no transposes)
-  AlignedVector<double> prony_h_;
+  // material history (history_size() doubles per point): selective forms [e][pt][k]; the
+  // one-point hexa lane-major per block of kPointLanes elements, [block][k][lane] (no transposes)
+  AlignedVector<double> hist_;
   std::vector<Sym6> S_prev_;       // selective forms: [e][pt] PK2 of the last pass, for energy
   std::vector<Sym6> E_prev_;       // selective forms: [e][pt] Green strain of the last pass
   AlignedVector<double> S1_, E1_;  // one-point hexa: the same, [block][6][lane]
@@ -193,15 +193,19 @@ class SolidBatch {
   std::vector<uint8_t> fail_;      // [e] 0 ok, 1 J <= 0, 2 non-finite
   std::vector<Sym6> sigma_;        // [e] Cauchy stress (volume average; selective forms only)
 
-  PronyFactors prony_f_{};         // Prony factors of the current pass (begin_pass)
   std::vector<SolidPassResult> unit_result_;  // [unit] its part of the pass reductions
 
-  // One block of kOgdenLanes elements; their nodal forces to fout ([e - first][npe][3]).
+  // One block of kPointLanes elements; their nodal forces to fout ([e - first][npe][3]).
   // Element e's mean reference gradients [a][3] (either layout).
   void mean_gradients(int e, double* B) const;
-  void compute_hex1_block(const double* x, const double* v, double dt, int blk, double* fout);
-  void compute_selective_block(const double* x, const double* v, double dt, int blk,
-                               double* fout);
+  // Templates on the material type (the alternatives of SolidMaterial).
+  template <class Mat>
+  void compute_hex1_block(const Mat& mat, const double* x, const double* v, double dt, int blk,
+                          double* fout);
+  template <class Mat>
+  void compute_selective_block(const Mat& mat, const double* x, const double* v, double dt,
+                               int blk, double* fout);
+  int history_size() const;  // the material's, per integration point
 
  public:
   // Bytes this batch holds per element (all per-element arrays; for docs/performance.md).

@@ -8,7 +8,11 @@
 // neo-Hookean solid, identical to linear elasticity at small strain.
 #pragma once
 
+#include <algorithm>
 #include <array>
+
+#include "neckdyn/materials/point_lanes.hpp"
+#include "neckdyn/simd/lanes.hpp"
 
 namespace neckdyn {
 
@@ -47,22 +51,15 @@ struct OgdenIso {
 };
 OgdenIso ogden_isochoric(const OgdenParams& p, const Sym6& C);
 
-// The same response on kOgdenLanes points at once, structure of arrays (lane l of every array
-// is one point): the kernel the element batches use, vectorised across the lanes (the
-// transcendentals on SIMD lanes). ogden_isochoric() is this kernel with one lane used, so both
-// give the same numbers. Each lane's result depends on that lane's C only. Unused lanes must
-// hold a valid C (e.g. the identity). Eigen path: closed-form (trigonometric) value of the most
-// isolated eigenvalue of the deviator, its eigenvector from cross products, a Jacobi rotation in
-// the complementary plane, Rayleigh quotients for the eigenvalues (docs/theory.md, "Materials").
-inline constexpr int kOgdenLanes = 8;
-struct OgdenLanes {
-  alignas(64) double C[6][kOgdenLanes];       // input: right Cauchy-Green (Voigt), pos. definite
-  alignas(64) double S[6][kOgdenLanes];       // output: isochoric PK2 (Voigt)
-  alignas(64) double W[kOgdenLanes];          // isochoric strain energy per reference volume
-  alignas(64) double lambda[3][kOgdenLanes];  // principal stretches, descending
-  alignas(64) double shear_tangent[kOgdenLanes];
-  alignas(64) double log_lambda_max[kOgdenLanes];  // ln lambda[0] (from the logs already taken)
-};
+// The same response on kOgdenLanes points at once (PointLanes, point_lanes.hpp): the kernel
+// the element batches use, vectorised across the lanes (the transcendentals on SIMD lanes).
+// ogden_isochoric() is this kernel with one lane used, so both give the same numbers. Each
+// lane's result depends on that lane's C only. Unused lanes must hold a valid C (e.g. the
+// identity). Eigen path: closed-form (trigonometric) value of the most isolated eigenvalue of the
+// deviator, its eigenvector from cross products, a Jacobi rotation in the complementary plane,
+// Rayleigh quotients for the eigenvalues (docs/theory.md, "Materials").
+inline constexpr int kOgdenLanes = kPointLanes;
+using OgdenLanes = PointLanes;
 void ogden_isochoric_lanes(const OgdenParams& p, OgdenLanes& L);
 
 // Volumetric part: pressure-like scalar p = dU/dJ = K (J - 1), energy U = K/2 (J - 1)^2.
@@ -104,5 +101,50 @@ inline void prony_advance(const OgdenParams& p, const PronyFactors& f, const dou
 
 // Dilatational wave speed for the time step: sqrt((K + 4/3 G_t)/rho), G_t = shear tangent.
 double wave_speed(const OgdenParams& p, double shear_tangent);
+
+// *MAT_OGDEN_RUBBER and *MAT_ELASTIC (on solids) as a solid material value (the interface:
+// solid_material.hpp). History per point: the nprony Prony tensors h_k.
+struct OgdenMaterial {
+  OgdenParams p;
+  PronyFactors f{};  // of the current pass (begin_pass)
+
+  OgdenMaterial() = default;
+  OgdenMaterial(const OgdenParams& q) : p(q) {}  // NOLINT: implicit, the parameters are the value
+
+  static constexpr int kMaxHistory = 36;
+  void begin_pass(double dt) { f = prony_factors(p, dt); }
+  int history_size() const { return 6 * std::max(p.nprony, 0); }
+  double density() const { return p.rho; }
+  double bulk_modulus() const { return p.K; }
+  double initial_shear_modulus() const { return p.G0; }
+  void elastic_lanes(PointLanes& L) const { ogden_isochoric_lanes(p, L); }
+
+  // S = S_el + sum_k 2 G_k h_k, h_k advanced by the recursion of prony_advance (same arithmetic)
+  template <class V>
+  [[gnu::always_inline]] inline void stress(const V* dE, const V* S_el, V* h, V* S) const {
+    V Sv[6];
+    for (int c = 0; c < 6; ++c) Sv[c] = simd::splat<V>(0.0);
+    for (int k = 0; k < p.nprony; ++k) {
+      const V decay = simd::splat<V>(f.decay[k]), ramp = simd::splat<V>(f.ramp[k]);
+      const V twoG = simd::splat<V>(2.0 * p.G[k]);
+      for (int c = 0; c < 6; ++c) {
+        V& hk = h[6 * k + c];
+        hk = decay * hk + ramp * dE[c];
+        Sv[c] += twoG * hk;
+      }
+    }
+    for (int c = 0; c < 6; ++c) S[c] = S_el[c] + Sv[c];
+  }
+  template <class V>
+  [[gnu::always_inline]] inline V pressure(V J) const {  // volumetric_dUdJ()
+    return simd::splat<V>(p.K) * (J - 1.0);
+  }
+  template <class V>
+  [[gnu::always_inline]] inline V wave_speed(V shear_tangent) const {  // wave_speed()
+    return simd::sqrt((simd::splat<V>(p.K) + 4.0 / 3.0 * shear_tangent) / simd::splat<V>(p.rho));
+  }
+};
+OgdenMaterial make_solid_material(const MatOgden& m);
+OgdenMaterial make_solid_material(const MatElastic& m);
 
 }  // namespace neckdyn
