@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 
 #include "neckdyn/materials/point_lanes.hpp"
 #include "neckdyn/simd/lanes.hpp"
@@ -139,9 +140,13 @@ struct OgdenMaterial {
   [[gnu::always_inline]] inline V pressure(V J) const {  // volumetric_dUdJ()
     return simd::splat<V>(p.K) * (J - 1.0);
   }
+  // one point: wave_speed() above (the function every scalar caller uses)
   template <class V>
-  [[gnu::always_inline]] inline V wave_speed(V shear_tangent) const {  // wave_speed()
-    return simd::sqrt((simd::splat<V>(p.K) + 4.0 / 3.0 * shear_tangent) / simd::splat<V>(p.rho));
+  [[gnu::always_inline]] inline V wave_speed(V shear_tangent) const {
+    if constexpr (std::is_same_v<V, double>)
+      return neckdyn::wave_speed(p, shear_tangent);
+    else
+      return simd::sqrt((simd::splat<V>(p.K) + 4.0 / 3.0 * shear_tangent) / simd::splat<V>(p.rho));
   }
 };
 OgdenMaterial make_solid_material(const MatOgden& m);
