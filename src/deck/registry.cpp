@@ -1,5 +1,6 @@
 // The keyword registry: keyword name -> handler. Each handler reads its cards through declarative
 // CardSpecs (names, widths, types, defaults, allowed ranges) and stores the result in the state.
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -549,6 +550,69 @@ void read_mat_ogden(CardReader& r, DeckState& s, bool titled) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// *MAT_QUASILINEAR_VISCOELASTIC (*MAT_176): card 1 MID RO K LC1 LC2 N GSTART M; card 2 SO E_MIN
+// E_MAX GAMA1 GAMA2 K EH FORM; cards 3-5 (G1 BETA1) .. (G12 BETA12); card 6 C1 .. C6.
+void read_mat_qlv(CardReader& r, DeckState& s, bool titled) {
+  static const CardSpec card1{I("MID").req().in(Range::positive()), F("RO").req().in(Range::positive()),
+                              F("K").req().in(Range::positive()), I("LC1"), I("LC2"), F("N").def(6),
+                              F("GSTART"), F("M").def(6)};
+  static const CardSpec card2{F("SO").in(Range::closed(0, 2)), F("E_MIN").def(-0.9), F("E_MAX").def(5.1),
+                              F("GAMA1"), F("GAMA2"), F("K"), F("EH"), I("FORM")};
+  static const std::array<CardSpec, 3> relax = [] {
+    std::array<CardSpec, 3> cards;
+    for (int row = 0; row < 3; ++row)
+      for (int j = 1; j <= 4; ++j) {
+        const int k = 4 * row + j;
+        cards[row].push_back(F(fmt::format("G{}", k)).in(Range::non_negative()));
+        cards[row].push_back(F(fmt::format("BETA{}", k)).in(Range::non_negative()));
+      }
+    return cards;
+  }();
+  static const CardSpec coef = numbered("C", 6);
+  title_if(r, titled);
+  const Card c1 = r.next(card1);
+  const Card c2 = r.next(card2);
+  std::array<Card, 3> g{r.next(relax[0]), r.next(relax[1]), r.next(relax[2])};
+  const Card cc = r.next(coef);
+  r.expect_end();
+  if (!c1.ok() || !c2.ok() || !g[0].ok() || !g[1].ok() || !g[2].ok() || !cc.ok()) return;
+  bool bad = reject_nonzero(r, c1, "LC1", "fitting G(t) to a curve is not available; give Gi, BETAi");
+  bad |= reject_nonzero(r, c1, "LC2", "fitting the elastic response to a curve is not available; give Ci");
+  for (const char* f : {"GAMA1", "GAMA2", "K", "EH"})
+    bad |= reject_nonzero(r, c2, f, "the failure model (see *MAT_SIMPLIFIED_RUBBER) is not available");
+  const int64_t form = c2.integer("FORM");
+  if (form != 0 && form != 1) {
+    r.error(c2.where("FORM"), "FORM", fmt::format("FORM = {} is not supported (supported: 0, 1)", form));
+    bad = true;
+  }
+  if (bad) return;
+  MatQlv m;
+  m.rho = c1.real("RO");
+  m.K = c1.real("K");
+  m.form = static_cast<int>(form);
+  for (int row = 0; row < 3; ++row)
+    for (int j = 1; j <= 4; ++j) {
+      const int k = 4 * row + j;
+      const double gk = g[row].real(fmt::format("G{}", k)), bk = g[row].real(fmt::format("BETA{}", k));
+      if (gk == 0.0) continue;
+      m.g[m.nterms] = gk;
+      m.beta[m.nterms] = bk;
+      ++m.nterms;
+    }
+  for (int i = 0; i < 6; ++i) m.c[i] = cc.real(fmt::format("C{}", i + 1));
+  if (m.nterms == 0) {
+    r.error(g[0].where("G1"), "G1", "no non-zero Gi: the relaxation function needs at least one term");
+    return;
+  }
+  if (!(m.c[0] > 0.0)) {
+    r.error(cc.where("C1"), "C1", fmt::format("C1 = {} must be > 0 (the small-strain stiffness, shear modulus "
+                                              "G(0) C1 / 2)", m.c[0]));
+    return;
+  }
+  add_material(r, s, c1, "*MAT_QUASILINEAR_VISCOELASTIC", m);
+}
+
+// ---------------------------------------------------------------------------------------------
 // *DEFINE_CURVE
 void read_curve_points(CardReader& r, Curve& curve, bool& ok) {
   static const CardSpec spec{F("A1", 20), F("O1", 20)};
@@ -870,6 +934,8 @@ Registry build_registry() {
   add_titled(reg, "*MAT_001", read_mat_elastic);
   add_titled(reg, "*MAT_OGDEN_RUBBER", read_mat_ogden);
   add_titled(reg, "*MAT_077_O", read_mat_ogden);
+  add_titled(reg, "*MAT_QUASILINEAR_VISCOELASTIC", read_mat_qlv);
+  add_titled(reg, "*MAT_176", read_mat_qlv);
   add_titled(reg, "*DEFINE_CURVE", read_define_curve);
   for (const char* name : {"*SET_NODE_LIST", "*SET_NODE"})
     add_titled(reg, name, [](CardReader& r, DeckState& s, bool t) { read_set(r, s, t, true); });

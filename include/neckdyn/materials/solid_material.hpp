@@ -24,12 +24,13 @@
 
 #include "neckdyn/materials/ogden.hpp"
 #include "neckdyn/materials/point_lanes.hpp"
+#include "neckdyn/materials/qlv.hpp"
 #include "neckdyn/model/model.hpp"
 
 namespace neckdyn {
 
 // Every solid material the element batches can run; adding one is adding it here.
-using SolidMaterial = std::variant<OgdenMaterial>;
+using SolidMaterial = std::variant<OgdenMaterial, QlvMaterial>;
 
 // The solid material of a deck's material data: the alternative that has a
 // make_solid_material() overload for it; empty where there is none (not a solid material).

@@ -51,6 +51,14 @@ struct MatOgden {  // *MAT_OGDEN_RUBBER / *MAT_077_O, N = 0 (coefficients given)
   double bulk_modulus() const;   // K = 2 G0 (1 + PR) / (3 (1 - 2 PR))
 };
 
+struct MatQlv {  // *MAT_QUASILINEAR_VISCOELASTIC (MAT_176), coefficients given (LC1 = LC2 = 0)
+  double rho = 0, K = 0;
+  int nterms = 0;                  // non-zero (G, BETA) pairs, packed, <= 12
+  std::array<double, 12> g{}, beta{};
+  std::array<double, 6> c{};       // C1 .. C6 of the instantaneous elastic response
+  int form = 0;                    // FORM 0 or 1
+};
+
 struct MatRigid {  // *MAT_RIGID (MAT_020): a part of a rigid body
   double rho = 0, E = 0, pr = 0;
   double cmo = 0;
@@ -105,7 +113,7 @@ struct Mat119 {
 
 using MaterialData = std::variant<MatElastic, MatOgden, MatRigid, MatSpringElastic, MatDamperViscous,
                                   MatSpringElastoplastic, MatSpringNonlinearElastic,
-                                  MatDamperNonlinearViscous, MatSpringMuscle, Mat119>;
+                                  MatDamperNonlinearViscous, MatSpringMuscle, Mat119, MatQlv>;
 
 struct Material {
   int64_t id = 0;
