@@ -213,6 +213,18 @@ using simd::m64x4;
 constexpr int kLaneW = simd::kWidth;
 static_assert(kPointLanes % kLaneW == 0, "a block is a whole number of vectors");
 
+// x0 y0 + x1 y1 + x2 y2 with its multiply-adds in one written order, fma(x2, y2, fma(x0, y0,
+// x1 y1)) where the target has FMA: the order GCC contracts these sums to in this kernel, fixed
+// here so that the results do not move with the code around them (plain a b + c otherwise).
+inline f64x4 dot3(f64x4 x0, f64x4 y0, f64x4 x1, f64x4 y1, f64x4 x2, f64x4 y2) {
+#if defined(__FMA__)
+  const __m256d t = _mm256_fmadd_pd((__m256d)x0, (__m256d)y0, (__m256d)(x1 * y1));
+  return (f64x4)_mm256_fmadd_pd((__m256d)x2, (__m256d)y2, t);
+#else
+  return x2 * y2 + (x0 * y0 + x1 * y1);
+#endif
+}
+
 // h_alpha . y for the four base vectors of kHourglassBase, from pair sums and differences
 // (16 adds instead of 28 multiply-adds per component). y0 = 0: y holds positions (velocities)
 // relative to node 1, so only y[1..7] are read.
@@ -869,9 +881,9 @@ void SolidBatch::compute_hex1_block(const Mat& mat, const double* x, const doubl
     for (int c = 0; c < 9; ++c) F[c] = simd::load(Fk[c] + h);
     for (int i = 0; i < 3; ++i) {
       const V f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
-      P[3 * i] = f0 * Sm[0] + f1 * Sm[3] + f2 * Sm[5];
-      P[3 * i + 1] = f0 * Sm[3] + f1 * Sm[1] + f2 * Sm[4];
-      P[3 * i + 2] = f0 * Sm[5] + f1 * Sm[4] + f2 * Sm[2];
+      P[3 * i] = dot3(f0, Sm[0], f1, Sm[3], f2, Sm[5]);
+      P[3 * i + 1] = dot3(f0, Sm[3], f1, Sm[1], f2, Sm[4]);
+      P[3 * i + 2] = dot3(f0, Sm[5], f1, Sm[4], f2, Sm[2]);
     }
     // nodal forces f_a = -V0 P B_a - coef sum_alpha gamma_alpha,a q_alpha
     //   = -(V0 P - R) B_a - coef sum_alpha h_alpha,a q_alpha,
@@ -905,7 +917,7 @@ void SolidBatch::compute_hex1_block(const Mat& mat, const double* x, const doubl
     for (int a = 0; a < 8; ++a) {
       const V b0 = Bk[h / W][3 * a], b1 = Bk[h / W][3 * a + 1], b2 = Bk[h / W][3 * a + 2];
       for (int d = 0; d < 3; ++d) {
-        V f = zero - (Q[3 * d] * b0 + Q[3 * d + 1] * b1 + Q[3 * d + 2] * b2);
+        V f = zero - dot3(Q[3 * d], b0, Q[3 * d + 1], b1, Q[3 * d + 2], b2);
         if (hg_on) f -= g[a][d];
         fa[3 * a + d] = f;
       }
