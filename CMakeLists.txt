@@ -60,7 +60,7 @@ function(neckdyn_area name)
   target_compile_definitions(neckdyn_${name} PUBLIC NECKDYN_VERSION="${PROJECT_VERSION}")
 endfunction()
 
-set(NECKDYN_AREAS model deck materials rigid elements loads solver output analysis neck geometry)
+set(NECKDYN_AREAS model deck materials rigid elements loads contact solver output analysis neck geometry)
 foreach(area ${NECKDYN_AREAS})
   include(src/${area}/sources.cmake)
 endforeach()

@@ -44,4 +44,8 @@ void add_discrete_rigid_keywords(Registry& reg);
 // *DEFINE_COORDINATE_NODES, *DEFINE_COORDINATE_SYSTEM (keywords_joint.cpp).
 void add_joint_keywords(Registry& reg);
 
+// *SECTION_SHELL, *ELEMENT_SHELL, *MAT_NULL, *SET_SEGMENT, the *CONTACT_ keywords,
+// *DATABASE_RCFORC and *DATABASE_SLEOUT (keywords_contact.cpp).
+void add_contact_keywords(Registry& reg);
+
 }  // namespace neckdyn::deck

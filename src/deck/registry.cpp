@@ -894,6 +894,8 @@ Registry build_registry() {
   add_database(reg, "*DATABASE_ELOUT", &OutputRequests::elout);
   add_database(reg, "*DATABASE_RBDOUT", &OutputRequests::rbdout);
   add_database(reg, "*DATABASE_DEFORC", &OutputRequests::deforc);
+  add_database(reg, "*DATABASE_RCFORC", &OutputRequests::rcforc);
+  add_database(reg, "*DATABASE_SLEOUT", &OutputRequests::sleout);
   reg["*DATABASE_BINARY_D3PLOT"] = read_database_d3plot;
   reg["*DATABASE_HISTORY_NODE"] = [](CardReader& r, DeckState& s) { read_history_nodes(r, s, false); };
   reg["*DATABASE_HISTORY_NODE_SET"] = [](CardReader& r, DeckState& s) { read_history_nodes(r, s, true); };
@@ -901,6 +903,7 @@ Registry build_registry() {
   reg["*DATABASE_HISTORY_DISCRETE"] = read_history_discretes;
   add_discrete_rigid_keywords(reg);
   add_joint_keywords(reg);
+  add_contact_keywords(reg);
   return reg;
 }
 

@@ -62,7 +62,7 @@ class Resolver {
         part_sets_(index_by_id(m_.part_sets)), solids_(index_by_id(m_.solids)),
         discrete_sections_(index_by_id(m_.discrete_sections)), discretes_(index_by_id(m_.discretes)),
         nodal_rigids_(index_by_id(m_.nodal_rigid_bodies)), beam_sections_(index_by_id(m_.beam_sections)),
-        coordinate_systems_(index_by_id(m_.coordinate_systems)) {}
+        coordinate_systems_(index_by_id(m_.coordinate_systems)), shell_sections_(index_by_id(m_.shell_sections)) {}
 
   void run() {
     resolve_coordinate_systems();
@@ -132,10 +132,13 @@ class Resolver {
         part.section_discrete = d->second;
       } else if (const auto b = beam_sections_.find(p.section.id); b != beam_sections_.end()) {
         part.section_beam = b->second;
+      } else if (const auto sh = shell_sections_.find(p.section.id); sh != shell_sections_.end()) {
+        part.section_shell = sh->second;
       } else {
         std::vector<int64_t> ids = ids_of(m_.sections);
         for (const SectionDiscrete& sd : m_.discrete_sections) ids.push_back(sd.id);
         for (const SectionBeam& sb : m_.beam_sections) ids.push_back(sb.id);
+        for (const SectionShell& ss : m_.shell_sections) ids.push_back(ss.id);
         missing(p.section, "section", id_list(ids));
       }
       part.material = find(p.material, materials_, m_.materials, "material");
@@ -618,7 +621,7 @@ class Resolver {
   Model& m_;
   std::unordered_map<std::string, std::string> defined_lists_;  // "(defined parts: ...)" per kind
   IdMap parts_, sections_, materials_, hourglasses_, curves_, node_sets_, part_sets_, solids_,
-      discrete_sections_, discretes_, nodal_rigids_, beam_sections_, coordinate_systems_;
+      discrete_sections_, discretes_, nodal_rigids_, beam_sections_, coordinate_systems_, shell_sections_;
   std::unordered_map<int32_t, size_t> spc_of_node_, velocity_of_node_;
   std::vector<int32_t> body_parent_;  // union-find over rigid body keys
   std::vector<Claim> claims_;
@@ -639,6 +642,7 @@ void whole_deck_checks(DeckState& s, const std::string& deck_path) {
 
 void resolve_references(DeckState& state, const std::string& deck_path) {
   Resolver(state).run();
+  resolve_contact_references(state);
   whole_deck_checks(state, deck_path);
   Model& m = state.model;
   if (state.d3plot_npltc > 0 && m.termination.given)

@@ -115,6 +115,19 @@ struct PendingCoordinateNodes {  // *DEFINE_COORDINATE_NODES, parallel entries: 
   char dir = 'X';
 };
 
+// Shells, segment sets and contacts (keywords_contact.cpp), parallel to their Model vectors.
+struct PendingShell {
+  Ref part;
+  std::array<Ref, 4> nodes;
+};
+struct PendingSegmentSet {
+  std::vector<std::array<Ref, 4>> segments;
+};
+struct PendingContact {
+  Ref slave, master;  // SSID, MSID (id 0 for none)
+  int sstyp = 0, mstyp = 0;
+};
+
 // First definitions of ids of one kind, for duplicate checks.
 class IdBook {
  public:
@@ -139,7 +152,7 @@ struct DeckState {
       section_ids{"section"}, hourglass_ids{"hourglass"}, curve_ids{"curve"},
       node_set_ids{"node set"}, part_set_ids{"part set"}, discrete_ids{"discrete element"},
       mass_ids{"mass element"}, nodal_rigid_ids{"nodal rigid body"}, beam_ids{"beam element"},
-      coordinate_ids{"coordinate system"};
+      coordinate_ids{"coordinate system"}, shell_ids{"shell element"}, segment_set_ids{"segment set"};
 
   std::vector<PendingPart> parts;          // parallel to model.parts
   std::vector<PendingSolid> solids;        // parallel to model.solids
@@ -166,6 +179,9 @@ struct DeckState {
   std::vector<PendingBeamSection> beam_sections;
   std::vector<PendingBeam> beams;
   std::vector<PendingCoordinateNodes> coordinate_nodes;
+  std::vector<PendingShell> shells;
+  std::vector<PendingSegmentSet> segment_sets;
+  std::vector<PendingContact> contacts;
   int64_t d3plot_npltc = 0;
 };
 
@@ -174,5 +190,8 @@ bool handle_keyword(const KeywordBlock& block, DeckState& state);
 
 // Resolves every pending reference into Model indices and runs the whole-deck checks.
 void resolve_references(DeckState& state, const std::string& deck_path);
+// The shells', segment sets' and contacts' references (keywords_contact.cpp), after the parts
+// and sets are resolved.
+void resolve_contact_references(DeckState& state);
 
 }  // namespace neckdyn::deck

@@ -131,7 +131,7 @@ void LsdynaAsciiFiles::glstat(const Simulation& sim, const Energies& e) {
   std::fprintf(f, " internal energy................%14.5E\n", e.internal);
   std::fprintf(f, " hourglass energy ..............%14.5E\n", e.hourglass);
   std::fprintf(f, " system damping energy..........%14.5E\n", e.damping);
-  std::fprintf(f, " sliding interface energy.......%14.5E\n", 0.0);
+  std::fprintf(f, " sliding interface energy.......%14.5E\n", e.sliding);
   std::fprintf(f, " external work..................%14.5E\n", e.external_work);
   std::fprintf(f, " total energy...................%14.5E\n", e.total);
   std::fprintf(f, " total energy / initial energy..%14.5E\n", ratio);

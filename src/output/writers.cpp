@@ -1,4 +1,5 @@
 #include "neckdyn/output/writers.hpp"
+#include "neckdyn/contact/contact_set.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -53,8 +54,8 @@ std::string g(double v) { return fmt::format("{:.9g}", v); }
 struct RunOutputs::Impl {
   std::string dir;
   OutputClock glstat_clock{0}, matsum_clock{0}, nodout_clock{0}, elout_clock{0}, d3plot_clock{0};
-  OutputClock rbdout_clock{0}, deforc_clock{0};
-  std::unique_ptr<CsvFile> glstat, matsum, nodout, elout, rbdout, deforc, jntforc;
+  OutputClock rbdout_clock{0}, deforc_clock{0}, rcforc_clock{0}, sleout_clock{0};
+  std::unique_ptr<CsvFile> glstat, matsum, nodout, elout, rbdout, deforc, jntforc, rcforc, sleout;
   std::vector<int32_t> deforc_elements;  // Model::discretes indices written to deforc.csv
   std::vector<std::pair<double, std::string>> states;  // (time, file) for results.pvd
   // Per-element maxima over time.
@@ -104,9 +105,23 @@ RunOutputs::RunOutputs(const std::string& dir, const Simulation& sim, const D3pl
   make_output_folder(dir);
   make_output_folder(dir + "/vtu");
   if (d3plot.enabled && o.d3plot_clock.enabled()) o.d3plot = std::make_unique<D3plotWriter>(dir, sim, d3plot);
+  // With contact, glstat.csv has the sliding energy and its friction part as two more columns.
   o.glstat = std::make_unique<CsvFile>(
       dir + "/glstat.csv",
-      "time,kinetic,internal,hourglass,damping,external_work,total,energy_error,added_mass,dt");
+      std::string("time,kinetic,internal,hourglass,damping,external_work,total,energy_error,added_mass,dt") +
+          (sim.contacts() ? ",sliding,friction" : ""));
+  if (sim.contacts()) {
+    if (req.rcforc.given) {
+      o.rcforc_clock = OutputClock(req.rcforc.dt);
+      o.rcforc = std::make_unique<CsvFile>(dir + "/rcforc.csv",
+                                           "time,interface,slave_fx,slave_fy,slave_fz,master_fx,master_fy,"
+                                           "master_fz,contacts");
+    }
+    if (req.sleout.given) {
+      o.sleout_clock = OutputClock(req.sleout.dt);
+      o.sleout = std::make_unique<CsvFile>(dir + "/sleout.csv", "time,interface,slave,master,friction,total");
+    }
+  }
   o.matsum = std::make_unique<CsvFile>(dir + "/matsum.csv", "time,part,internal,kinetic,hourglass,mass");
   if (!req.history_nodes.empty())
     o.nodout = std::make_unique<CsvFile>(dir + "/nodout.csv",
@@ -141,6 +156,8 @@ RunOutputs::RunOutputs(const std::string& dir, const Simulation& sim, const D3pl
   o.t_max_energy.assign(ne, 0.0);
   if (m.neck.has_kinematics() || !m.neck.muscles.empty()) o.neck = std::make_unique<NeckOutputs>(dir, sim);
   o.ascii = std::make_unique<LsdynaAsciiFiles>(dir, sim, o.deforc_elements);
+  if (sim.contacts())  // initial penetrations found at t = 0 (LS-DYNA lists them in its messag file)
+    for (const std::string& note : sim.contacts()->notes()) std::fprintf(stderr, "contact: %s\n", note.c_str());
 }
 
 RunOutputs::~RunOutputs() = default;
@@ -180,11 +197,37 @@ void RunOutputs::sample(const Simulation& sim) {
   if (o.glstat_clock.due(t)) {
     const Energies e = sim.energies();
     o.record_error(e);
-    o.glstat->write(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", g(t), g(e.kinetic), g(e.internal),
-                                g(e.hourglass), g(e.damping), g(e.external_work), g(e.total),
-                                g(e.energy_error), g(sim.added_mass()), g(sim.dt())));
+    std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", g(t), g(e.kinetic), g(e.internal),
+                                  g(e.hourglass), g(e.damping), g(e.external_work), g(e.total),
+                                  g(e.energy_error), g(sim.added_mass()), g(sim.dt()));
+    if (sim.contacts()) row += fmt::format(",{},{}", g(e.sliding), g(e.friction));
+    o.glstat->write(row + "\n");
     o.glstat->flush();
     o.ascii->glstat(sim, e);
+  }
+  if (o.rcforc && o.rcforc_clock.due(t)) {  // *DATABASE_RCFORC: resultant force of each side
+    const ContactSet& cs = *sim.contacts();
+    std::string block;
+    for (int i = 0; i < cs.size(); ++i) {
+      const ContactSet::Result r = cs.result(i);
+      block += fmt::format("{},{},{},{},{},{},{},{},{}\n", g(t), m.contacts[i].id != 0 ? m.contacts[i].id : i + 1,
+                           g(r.slave_force[0]), g(r.slave_force[1]), g(r.slave_force[2]), g(r.master_force[0]),
+                           g(r.master_force[1]), g(r.master_force[2]), r.contacts);
+    }
+    o.rcforc->write(block);
+    o.rcforc->flush();
+  }
+  if (o.sleout && o.sleout_clock.due(t)) {  // *DATABASE_SLEOUT: sliding energy of each side
+    const ContactSet& cs = *sim.contacts();
+    std::string block;
+    for (int i = 0; i < cs.size(); ++i) {
+      const ContactSet::Result r = cs.result(i);
+      block += fmt::format("{},{},{},{},{},{}\n", g(t), m.contacts[i].id != 0 ? m.contacts[i].id : i + 1,
+                           g(r.slave_energy), g(r.master_energy), g(r.friction_energy),
+                           g(r.slave_energy + r.master_energy));
+    }
+    o.sleout->write(block);
+    o.sleout->flush();
   }
   if (o.matsum_clock.due(t)) {
     const auto parts = sim.part_results();

@@ -137,6 +137,30 @@ RigidSet::RigidSet(const Model& model, const std::vector<double>& X, std::vector
         }
     }
   }
+  // Rigid shells: area x thickness x density, lumped equally on their nodes.
+  for (const ShellElement& el : model.shells) {
+    if (body_of_part[el.part] < 0) continue;
+    const int b = body_of_part[el.part];
+    const int npe = el.triangle() ? 3 : 4;
+    for (int k = 0; k < npe; ++k) claim(el.nodes[k], b, el.loc);
+    if (inertia_of_part[el.part] >= 0 || keeps_lead[el.part]) continue;
+    const double rho = std::get<MatRigid>(model.materials[model.parts[el.part].material].data).rho;
+    const Vector3d x0(X[3 * el.nodes[0]], X[3 * el.nodes[0] + 1], X[3 * el.nodes[0] + 2]);
+    const Vector3d x1(X[3 * el.nodes[1]], X[3 * el.nodes[1] + 1], X[3 * el.nodes[1] + 2]);
+    const Vector3d x2(X[3 * el.nodes[2]], X[3 * el.nodes[2] + 1], X[3 * el.nodes[2] + 2]);
+    const Vector3d x3(X[3 * el.nodes[3]], X[3 * el.nodes[3] + 1], X[3 * el.nodes[3] + 2]);
+    const double area = 0.5 * (x2 - x0).cross(x3 - x1).norm();
+    double t = 0.0;
+    for (int k = 0; k < npe; ++k) t += el.thickness[k] / npe;
+    if (!(area * t > 0.0))
+      throw SetupError(fmt::format("{}: *ELEMENT_SHELL {} (rigid part {}): zero area or thickness", where(el.loc),
+                                   el.id, model.parts[el.part].id));
+    for (int k = 0; k < npe; ++k) {
+      const int32_t n = el.nodes[k];
+      pts[b].emplace_back(X[3 * n], X[3 * n + 1], X[3 * n + 2]);
+      pms[b].push_back(rho * area * t / npe);
+    }
+  }
   std::vector<char> skip_node_mass(nn, 0);
   for (const ExtraNodes& en : model.extra_nodes) {
     const int b = body_of_part[en.part];

@@ -65,6 +65,7 @@ std::vector<SolidBatchInit> group_solids(const Model& model) {
 }  // namespace
 
 void Simulation::Impl::build() {
+  if (!model.contacts.empty()) build_contacts();
   init_node_state();
   build_solid_batches();
   if (!model.discretes.empty()) discretes = std::make_unique<DiscreteSet>(model, X);
@@ -117,12 +118,38 @@ void Simulation::Impl::build_solid_batches() {
   }
 }
 
+// The contact interfaces, before the node arrays: with IGNORE = 0 their initially penetrating
+// slave nodes are moved back onto the surface in the reference state.
+void Simulation::Impl::build_contacts() {
+  std::vector<double> X0(3 * model.node_x.size());
+  for (size_t i = 0; i < model.node_x.size(); ++i)
+    for (int d = 0; d < 3; ++d) X0[3 * i + d] = model.node_x[i][d];
+  contacts = std::make_unique<ContactSet>(model, X0, std::vector<uint8_t>{});
+  for (size_t i = 0; i < model.node_x.size(); ++i)
+    for (int d = 0; d < 3; ++d) model.node_x[i][d] = X0[3 * i + d];
+}
+
 // Lumped masses: the solids' (batch order), then the point masses.
 void Simulation::Impl::lump_masses() {
   for (const SolidBatch& B : batches)
     for (int e = 0; e < B.size(); ++e)
       for (int k = 0; k < B.nodes_per_element(); ++k) mass[B.nodes(e)[k]] += B.node_mass(e);
   for (const PointMass& pm : model.point_masses) mass[pm.node] += pm.mass;
+  for (const ShellElement& sh : model.shells) {  // *MAT_NULL skins: area x thickness x density
+    const auto* null = std::get_if<MatNull>(&model.materials[model.parts[sh.part].material].data);
+    if (!null) continue;
+    const int npe = sh.triangle() ? 3 : 4;
+    const auto& a = model.node_x[sh.nodes[0]];
+    const auto& b = model.node_x[sh.nodes[1]];
+    const auto& c = model.node_x[sh.nodes[2]];
+    const auto& d = model.node_x[sh.nodes[3]];
+    const double p[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]}, q[3] = {d[0] - b[0], d[1] - b[1], d[2] - b[2]};
+    const double area = 0.5 * std::sqrt(std::pow(p[1] * q[2] - p[2] * q[1], 2) + std::pow(p[2] * q[0] - p[0] * q[2], 2) +
+                                        std::pow(p[0] * q[1] - p[1] * q[0], 2));
+    double t = 0.0;
+    for (int k = 0; k < npe; ++k) t += sh.thickness[k] / npe;
+    for (int k = 0; k < npe; ++k) mass[sh.nodes[k]] += null->rho * area * t / npe;
+  }
   mass_phys = mass;
   phys_mass_total = 0.0;
   for (double m : mass_phys) phys_mass_total += m;
@@ -257,7 +284,7 @@ void Simulation::Impl::apply_mass_scaling() {
   }
 }
 
-// The providers in their fixed order (batches, discrete elements, body loads, joints), sorted
+// The providers in their fixed order (batches, discrete elements, body loads, joints, contacts), sorted
 // by route, and the unit list of the element pass.
 void Simulation::Impl::build_force_providers() {
   auto add = [&](std::unique_ptr<ForceProvider> p) {
@@ -269,6 +296,7 @@ void Simulation::Impl::build_force_providers() {
   body_loads = std::make_unique<BodyLoads>(model);
   providers.push_back(body_loads.get());
   if (joints) add(std::make_unique<JointForces>(*joints, *rigids, joint_moments));
+  if (contacts) providers.push_back(contacts.get());
   limits.assign(providers.size(), StepLimit{});
   for (size_t p = 0; p < providers.size(); ++p) {
     const int ip = static_cast<int>(p);

@@ -72,6 +72,11 @@ Energies Simulation::Impl::energies() const {
   en.external_work = external_work + w_half + rigid_half_work;
   en.damping = dissipated;
   en.total = en.kinetic + en.internal + en.hourglass + en.damping;
+  if (contacts) {
+    en.sliding = contacts->energy();
+    en.friction = contacts->friction_energy();
+    en.total += en.sliding;
+  }
   const double ref = std::max({std::fabs(en.total), std::fabs(initial_total), std::fabs(en.external_work),
                                std::numeric_limits<double>::min()});
   en.energy_error = (en.total - initial_total - en.external_work) / ref;
@@ -131,6 +136,7 @@ double Simulation::dt() const {
 }
 int64_t Simulation::cycle() const { return impl_->clock.cycle; }
 Energies Simulation::energies() const { return impl_->energies(); }
+const ContactSet* Simulation::contacts() const { return impl_->contacts.get(); }
 double Simulation::added_mass() const { return impl_->added; }
 double Simulation::total_mass() const { return impl_->phys_mass_total; }
 double Simulation::initial_dt() const { return impl_->dt0; }

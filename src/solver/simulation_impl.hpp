@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "neckdyn/contact/contact_set.hpp"
 #include "neckdyn/loads/body_loads.hpp"
 #include "neckdyn/loads/force_provider.hpp"
 #include "neckdyn/solver/simulation.hpp"
@@ -91,6 +92,7 @@ struct Simulation::Impl {
   std::unique_ptr<RigidSet> rigids;        // null when the model has none
   std::unique_ptr<JointSet> joints;        // null when the model has none
   std::unique_ptr<BodyLoads> body_loads;
+  std::unique_ptr<ContactSet> contacts;    // null when the model has no *CONTACT_
   std::vector<Eigen::Vector3d> joint_moments;  // [rigid body] moments from the joints
   std::vector<std::pair<int32_t, int32_t>> solid_loc;  // Model::solids -> (batch, local)
   mutable std::vector<Simulation::ElementPeak> peaks;  // element_peaks() of cycle peaks_cycle
@@ -126,6 +128,7 @@ struct Simulation::Impl {
 
   // Set-up (setup.cpp), in this order.
   void build();
+  void build_contacts();
   void init_node_state();
   void build_solid_batches();
   void lump_masses();

@@ -12,13 +12,10 @@
 #include <variant>
 #include <vector>
 
-namespace neckdyn {
+#include "neckdyn/model/source_loc.hpp"
+#include "neckdyn/model/surfaces.hpp"
 
-// Where something was said in the deck: used in error messages after parsing.
-struct SourceLoc {
-  std::string file;
-  int line = 0;
-};
+namespace neckdyn {
 
 // ---------------------------------------------------------------------------------------------
 // Curves (*DEFINE_CURVE). Evaluation follows LS-DYNA: y(t) = SFO * f((t - OFFA) / SFA) + OFFO,
@@ -49,6 +46,11 @@ struct MatOgden {  // *MAT_OGDEN_RUBBER / *MAT_077_O, N = 0 (coefficients given)
   std::array<double, 6> gi{}, betai{};
   double shear_modulus() const;  // G0 = 1/2 sum mu_i alpha_i
   double bulk_modulus() const;   // K = 2 G0 (1 + PR) / (3 (1 - 2 PR))
+};
+
+struct MatNull {  // *MAT_NULL (MAT_009) on shells: contact skins without stiffness
+  double rho = 0;
+  double ym = 0, pr = 0;  // YM, PR: used for the contact stiffness only (as in LS-DYNA)
 };
 
 struct MatRigid {  // *MAT_RIGID (MAT_020): a part of a rigid body
@@ -105,7 +107,7 @@ struct Mat119 {
 
 using MaterialData = std::variant<MatElastic, MatOgden, MatRigid, MatSpringElastic, MatDamperViscous,
                                   MatSpringElastoplastic, MatSpringNonlinearElastic,
-                                  MatDamperNonlinearViscous, MatSpringMuscle, Mat119>;
+                                  MatDamperNonlinearViscous, MatSpringMuscle, Mat119, MatNull>;
 
 struct Material {
   int64_t id = 0;
@@ -166,6 +168,7 @@ struct Part {
   int section = -1;    // index into Model::sections (solid parts) ...
   int section_discrete = -1;  // ... or into Model::discrete_sections (discrete parts)
   int section_beam = -1;      // ... or into Model::beam_sections (discrete-beam parts)
+  int section_shell = -1;     // ... or into Model::shell_sections (rigid or null shell parts)
   int material = -1;   // index into Model::materials
   int hourglass = -1;  // index into Model::hourglasses, -1: control defaults
   SourceLoc loc;
@@ -338,6 +341,7 @@ struct DatabaseRequest {
 
 struct OutputRequests {
   DatabaseRequest glstat, matsum, nodout, elout, d3plot, rbdout, deforc;
+  DatabaseRequest rcforc, sleout;  // contact resultants and energies (*DATABASE_RCFORC, _SLEOUT)
   int d3plot_beam = 0;  // *DATABASE_BINARY_D3PLOT BEAM: 1 leaves the discrete elements out of d3plot
   std::vector<int32_t> history_nodes;     // node indices (*DATABASE_HISTORY_NODE(_SET))
   std::vector<int32_t> history_solids;    // solid element indices (*DATABASE_HISTORY_SOLID)
@@ -412,6 +416,10 @@ struct Model {
   std::vector<NodalRigidBody> nodal_rigid_bodies;
   std::vector<PrescribedMotionRigid> prescribed_rigid;
   std::vector<InitialVelocityRigid> initial_velocities_rigid;
+  std::vector<SectionShell> shell_sections;  // shells, segment sets, contacts: surfaces.hpp
+  std::vector<ShellElement> shells;
+  std::vector<SegmentSet> segment_sets;
+  std::vector<ContactInterface> contacts;
 
   std::vector<Spc> spcs;
   std::vector<PrescribedMotionNode> prescribed;

@@ -15,6 +15,8 @@
 
 namespace neckdyn {
 
+class ContactSet;  // include/neckdyn/contact/contact_set.hpp
+
 // A numerical failure during the run (negative Jacobian, NaN, dt below DTMIN): exit code 3.
 class SolverError : public std::runtime_error {
  public:
@@ -29,7 +31,9 @@ class SetupError : public std::runtime_error {
 
 struct Energies {
   double kinetic = 0, internal = 0, hourglass = 0, damping = 0, external_work = 0;
-  double total = 0;         // kinetic + internal + hourglass
+  double sliding = 0;       // contact: work of the contact forces (penalty and friction)
+  double friction = 0;      // of which dissipated by friction
+  double total = 0;         // kinetic + internal + hourglass + damping + sliding
   double energy_error = 0;  // (total - initial total - external work) / reference, see theory.md
 };
 
@@ -112,6 +116,8 @@ class Simulation {
     double reaction_force[3] = {0, 0, 0};   // applied by prescribed motion / constraints, last step
     double reaction_moment[3] = {0, 0, 0};
   };
+  // The contact interfaces (results, notes of initial penetrations); null when there are none.
+  const ContactSet* contacts() const;
   int rigid_body_count() const;
   RigidBodyResult rigid_body_result(int b) const;
   // The rigid body (index for rigid_body_result) that node i belongs to, -1 when it is on none.

@@ -1,4 +1,4 @@
-$ expect: unsupported_keyword.k:24:1: error: unsupported keyword *CONTACT_AUTOMATIC_SINGLE_SURFACE
+$ expect: unsupported_keyword.k:24:1: error: unsupported keyword *CONTACT_TIED_NODES_TO_SURFACE
 *KEYWORD
 *CONTROL_TERMINATION
        1.0
@@ -21,6 +21,6 @@ part one
 *ELEMENT_SOLID
        1       1
        1       2       3       4       5       6       7       8
-*CONTACT_AUTOMATIC_SINGLE_SURFACE
+*CONTACT_TIED_NODES_TO_SURFACE
          0         0         5
 *END

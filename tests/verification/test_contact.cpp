@@ -1,0 +1,258 @@
+// Contact, whole runs through read_deck + Simulation, each against a closed form or a hand
+// calculation written here:
+//
+//   a. rigid shells: mass = area x thickness x density (a hand sum over the shells).
+//   b. an elastic block dropped on a rigid shell plane (frictionless, VDC = 0): it rebounds (at
+//      more than 0.9 of its impact speed: little energy stays in vibrations); no
+//      node penetrates the plane's contact surface by more than 1 % of the element size; the
+//      energy balance (kinetic + internal + sliding = initial) holds within 1 % over the impact.
+//   c. a block sliding on a rigid plane under gravity with Coulomb friction mu: the centre's
+//      deceleration is mu g within 1 %; friction work = lost kinetic energy within 1 %.
+//   d. the same block pushed by a horizontal load below mu_s N: it sticks.
+//   e. two identical blocks colliding head-on (surface to surface): the momentum stays zero to
+//      round-off and the response is mirror-symmetric.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "neckdyn/contact/contact_set.hpp"
+#include "reference.hpp"
+
+namespace {
+
+using namespace ver;
+using Eigen::Vector3d;
+
+constexpr int64_t kPlaneNode0 = 100000;  // plane node ids start here
+constexpr int64_t kPlaneShell0 = 900000;
+
+// Comma-format writers for the contact keywords.
+struct CDeck : Deck {
+  // A square rigid plane of n x n shells of thickness t, centred at (cx, cy), its mid-surface at
+  // z = z0, all six dofs held (CMO = 1, CON1 = CON2 = 7).
+  void rigid_plane(int pid, int secid, int mid, double cx, double cy, double half, int n, double z0, double t,
+                   double rho) {
+    line("*SECTION_SHELL\n" + std::to_string(secid) + ", 2\n" + num(t) + ", " + num(t) + ", " + num(t) + ", " +
+         num(t));
+    line("*MAT_RIGID\n" + std::to_string(mid) + ", " + num(rho) + ", 1.0e9, 0.3\n1.0, 7, 7");
+    line("*PART\nplane\n" + std::to_string(pid) + ", " + std::to_string(secid) + ", " + std::to_string(mid));
+    line("*NODE");
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        line(std::to_string(kPlaneNode0 + i + (n + 1) * j) + ", " + num(cx - half + 2.0 * half * i / n) + ", " +
+             num(cy - half + 2.0 * half * j / n) + ", " + num(z0));
+    line("*ELEMENT_SHELL");
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        auto id = [&](int a, int b) { return std::to_string(kPlaneNode0 + (i + a) + (n + 1) * (j + b)); };
+        line(std::to_string(kPlaneShell0 + i + n * j) + ", " + std::to_string(pid) + ", " + id(0, 0) + ", " +
+             id(1, 0) + ", " + id(1, 1) + ", " + id(0, 1));
+      }
+  }
+  void contact(const std::string& kw, int ssid, int msid, int sstyp, int mstyp, double fs, double fd, double vdc,
+               int soft = 0) {
+    line(kw + "\n" + std::to_string(ssid) + ", " + std::to_string(msid) + ", " + std::to_string(sstyp) + ", " +
+         std::to_string(mstyp) + "\n" + num(fs) + ", " + num(fd) + ", 0.0, 0.0, " + num(vdc) + "\n1.0, 1.0\n" +
+         std::to_string(soft) + ", 0.1");
+  }
+};
+
+Vector3d centre_velocity(const SimRun& r, const std::vector<int64_t>& ids) {
+  Vector3d p = Vector3d::Zero();
+  double mt = 0.0;
+  for (int64_t id : ids) {
+    const double m = r.sim->mass()[r.node(id)];
+    p += m * r.v(id);
+    mt += m;
+  }
+  return p / mt;
+}
+
+std::vector<int64_t> all_ids(const Mesh& m) {
+  std::vector<int64_t> ids;
+  for (size_t q = 0; q < m.X.size(); ++q) ids.push_back(static_cast<int64_t>(q) + 1);
+  return ids;
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(ContactVerification, RigidShellMassFromAreaThicknessDensity) {
+  CDeck d;
+  const Mesh m = block(1, 1, 1, 0.01, 0.01, 0.01, [](int, int, int) { return std::pair{1, false}; });
+  d.termination(1e-4);
+  d.nodes(m);
+  d.section(1, 1);
+  d.mat_elastic(1, 1000.0, 1e6, 0.3);
+  d.part(1, 1, 1);
+  d.elements(m);
+  // 4 x 4 shells of 0.05 x 0.05 m, 2 mm thick, density 2000: 16 * 0.0025 * 0.002 * 2000.
+  d.rigid_plane(2, 2, 2, 0.0, 0.0, 0.1, 4, -0.5, 0.002, 2000.0);
+  const double expect = 16 * (0.05 * 0.05) * 0.002 * 2000.0;
+  SimRun r(d.write("contact_shell_mass"));
+  ASSERT_EQ(r.sim->rigid_body_count(), 1);
+  EXPECT_NEAR(r.sim->rigid_body_result(0).mass, expect, 1e-12 * expect);
+}
+
+// Block of nx x nx x nz elements of size h above a rigid plane whose contact surface (mid-surface
+// + t/2) touches the block's bottom face.
+struct DropSetup {
+  double h = 0.01, E = 1e6, nu = 0.3, rho = 1000.0, t = 0.002;
+  int nx = 4, nz = 4;
+  Mesh mesh;
+  std::string deck(const std::string& name, double v0, double vx, double mu, double g, double gx, double endtim) {
+    CDeck d;
+    mesh = block(nx, nx, nz, nx * h, nx * h, nz * h, [](int, int, int) { return std::pair{1, false}; });
+    d.termination(endtim);
+    d.timestep(0.5);
+    d.nodes(mesh);
+    d.section(1, 2);
+    d.mat_elastic(1, rho, E, nu);
+    d.part(1, 1, 1);
+    d.elements(mesh);
+    d.rigid_plane(2, 2, 2, 0.5 * nx * h, 0.5 * nx * h, nx * h * 1.5, 6, -0.5 * t, t, 1000.0);
+    d.contact("*CONTACT_AUTOMATIC_NODES_TO_SURFACE", 1, 2, 3, 3, mu, mu, 0.0);
+    for (size_t q = 0; q < mesh.X.size(); ++q)
+      if (v0 != 0.0 || vx != 0.0) d.initial_velocity_node(static_cast<int64_t>(q) + 1, vx, 0.0, -v0);
+    // Gravity ramped over 20 ms and the horizontal load from 30 to 50 ms: quasi-static, so
+    // that the normal force does not swing through zero.
+    if (g != 0.0) {
+      d.curve(1, {0.0, 0.02, 10.0}, {0.0, 1.0, 1.0});
+      d.body_z(1, g);
+    }
+    if (gx != 0.0) {
+      d.curve(2, {0.0, 0.03, 0.05, 10.0}, {0.0, 0.0, 1.0, 1.0});
+      d.line("*LOAD_BODY_X\n2, " + num(gx));
+    }
+    d.no_bulk_viscosity();
+    return d.write(name);
+  }
+};
+
+TEST(ContactVerification, BlockDroppedOnRigidPlaneRebounds) {
+  DropSetup s;
+  const double v0 = 0.01;
+  SimRun r(s.deck("contact_drop", v0, 0.0, 0.0, 0.0, 0.0, 0.012));
+  const auto ids = all_ids(s.mesh);
+  const double e0 = r.sim->energies().total;
+  double worst_pen = 0.0, worst_err = 0.0;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    for (int64_t id : ids) worst_pen = std::max(worst_pen, -r.x(id)(2));  // the contact surface is z = 0
+    const neckdyn::Energies e = r.sim->energies();
+    worst_err = std::max(worst_err, std::fabs(e.kinetic + e.internal + e.hourglass + e.sliding - e0) / e0);
+  }
+  const Vector3d vc = centre_velocity(r, ids);
+  EXPECT_GT(vc(2), 0.9 * v0) << "the block rebounds";
+  EXPECT_LT(worst_pen, 0.01 * s.h);
+  EXPECT_LT(worst_err, 0.01);
+  EXPECT_EQ(r.sim->contacts()->result(0).contacts, 0) << "out of contact after the rebound";
+}
+
+TEST(ContactVerification, SlidingBlockDeceleratesAtMuG) {
+  DropSetup s;
+  s.E = 1e8;  // stiff: the normal force settles fast
+  s.nz = 2;
+  const double mu = 0.3, g = 9.81, v0 = 0.5;
+  SimRun r(s.deck("contact_slide", 0.0, v0, mu, g, 0.0, 0.1));
+  const auto ids = all_ids(s.mesh);
+  // Fit v_x(t) = a + b t over the sliding window (after the gravity transient, before a stop).
+  double st = 0, sv = 0, stt = 0, stv = 0;
+  int n = 0;
+  double mass = 0.0;
+  for (int64_t id : ids) mass += r.sim->mass()[r.node(id)];
+  const double ke0 = 0.5 * mass * v0 * v0;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    const double t = r.sim->time();
+    if (t < 0.03) continue;
+    const double vx = centre_velocity(r, ids)(0);
+    st += t;
+    sv += vx;
+    stt += t * t;
+    stv += t * vx;
+    ++n;
+  }
+  const double slope = (n * stv - st * sv) / (n * stt - st * st);
+  EXPECT_NEAR(-slope, mu * g, 0.01 * mu * g);
+  const Vector3d vc = centre_velocity(r, ids);
+  const double lost = ke0 - 0.5 * mass * (vc(0) * vc(0));
+  EXPECT_NEAR(r.sim->energies().friction, lost, 0.01 * lost);
+}
+
+TEST(ContactVerification, BlockSticksBelowStaticFriction) {
+  DropSetup s;
+  s.E = 1e8;
+  s.nz = 2;
+  const double mu = 0.3, g = 9.81;
+  // Horizontal load 0.5 mu g per unit mass: below mu N, so the block must not slide. Sliding
+  // freely it would move 0.5 * 0.5 mu g t^2 = 3.7 mm in 0.1 s.
+  SimRun r(s.deck("contact_stick", 0.0, 0.0, mu, g, 0.5 * mu * g, 0.1));
+  const auto ids = all_ids(s.mesh);
+  while (!r.sim->finished()) r.sim->step();
+  double ux = 0.0;
+  for (int64_t id : ids) ux = std::max(ux, std::fabs(r.x(id)(0) - s.mesh.X[id - 1][0]));
+  const double free_slide = 0.5 * 0.5 * mu * g * 0.1 * 0.1;
+  EXPECT_LT(ux, 0.01 * free_slide);
+}
+
+TEST(ContactVerification, HeadOnBlocksConserveMomentumAndSymmetry) {
+  CDeck d;
+  const double h = 0.01, v0 = 0.01;
+  const Mesh a = block(3, 3, 3, 3 * h, 3 * h, 3 * h, [](int, int, int) { return std::pair{1, false}; });
+  // The second block: the same mesh above the first with a gap of h / 1000, ids + 1000.
+  const double gap = 1e-3 * h;
+  d.termination(0.006);
+  d.timestep(0.5);
+  d.nodes(a);
+  d.line("*NODE");
+  for (size_t q = 0; q < a.X.size(); ++q)
+    d.line(std::to_string(1000 + q + 1) + ", " + num(a.X[q][0]) + ", " + num(a.X[q][1]) + ", " +
+           num(a.X[q][2] + 3 * h + gap));
+  d.section(1, 2);
+  d.mat_elastic(1, 1000.0, 1e6, 0.3);
+  d.part(1, 1, 1);
+  d.part(2, 1, 1);
+  d.elements(a);
+  d.line("*ELEMENT_SOLID");
+  for (const Elem& e : a.elems) {
+    std::string row = std::to_string(1000 + e.id) + ", 2";
+    for (int64_t n : e.n) row += ", " + std::to_string(1000 + n);
+    d.line(row);
+  }
+  d.contact("*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", 1, 2, 3, 3, 0.0, 0.0, 0.0);
+  for (size_t q = 0; q < a.X.size(); ++q) {
+    d.initial_velocity_node(static_cast<int64_t>(q) + 1, 0.0, 0.0, v0);
+    d.initial_velocity_node(1000 + static_cast<int64_t>(q) + 1, 0.0, 0.0, -v0);
+  }
+  d.no_bulk_viscosity();
+  SimRun r(d.write("contact_head_on"));
+  const double zmid = 3 * h + 0.5 * gap;
+  double worst_p = 0.0, worst_sym = 0.0, mass = 0.0;
+  for (size_t q = 0; q < a.X.size(); ++q) mass += r.sim->mass()[r.node(static_cast<int64_t>(q) + 1)];
+  bool touched = false;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    Vector3d p = Vector3d::Zero();
+    for (size_t q = 0; q < a.X.size(); ++q) {
+      const int64_t ia = static_cast<int64_t>(q) + 1;
+      const int64_t ib = 1000 + ia;
+      p += r.sim->mass()[r.node(ia)] * r.v(ia) + r.sim->mass()[r.node(ib)] * r.v(ib);
+      // Node q of block B mirrors node (i, j, 3 - k) of block A about z = zmid.
+      const auto ijk = a.ijk(ia);
+      const int64_t mirror = a.nid(ijk[0], ijk[1], 3 - ijk[2]);
+      const Vector3d xa = r.x(mirror), xb = r.x(ib);
+      worst_sym = std::max({worst_sym, std::fabs(xa(0) - xb(0)), std::fabs(xa(1) - xb(1)),
+                            std::fabs((zmid - xa(2)) - (xb(2) - zmid))});
+    }
+    worst_p = std::max(worst_p, p.norm());
+    touched |= r.sim->contacts()->result(0).contacts > 0;
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_LT(worst_p, 1e-12 * mass * v0);
+  EXPECT_LT(worst_sym, 1e-8 * h);
+  // The blocks rebound: each centre moves away from the other at the end.
+  EXPECT_LT(centre_velocity(r, all_ids(a))(2), 0.0);
+}
+
+}  // namespace
