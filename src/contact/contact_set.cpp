@@ -4,9 +4,10 @@
 #include "neckdyn/contact/contact_set.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
+
+#include <time.h>
 
 #include <fmt/format.h>
 
@@ -17,7 +18,13 @@ namespace neckdyn {
 namespace {
 
 using Vec3 = std::array<double, 3>;
-using Clock = std::chrono::steady_clock;
+// CPU time of the calling thread (the contact runs on one thread): the cost without the time
+// the thread waits for a core on a loaded machine.
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
@@ -271,15 +278,24 @@ ContactSet::ContactSet(const Model& model, std::vector<double>& X, const std::ve
         p.seg_area.push_back(seg_area(X.data(), s.n));
         size_sum += seg_size(X.data(), s.n);
       }
-      double tmax = 0.0, dmax = 0.0;
-      for (double t : p.node_t) tmax = std::max(tmax, t);
+      // Reach: how far from a segment (along its normal, either side) a node can be in contact
+      // (the largest offset o plus the largest release depth beyond it, evaluate()), plus the
+      // motion allowed between searches.
+      double tn = 0.0, release = 0.0;
+      for (double t : p.node_t) tn = std::max(tn, t);
+      double omax = 0.0;
+      for (size_t s = 0; s < p.segs->size(); ++s) omax = std::max(omax, 0.5 * (tn + p.seg_t[s]));
       for (size_t s = 0; s < p.segs->size(); ++s) {
-        tmax = std::max(tmax, p.seg_t[s]);
-        dmax = std::max(dmax, (*p.segs)[s].depth);
+        const ContactSegment& sg = (*p.segs)[s];
+        const double o = 0.5 * (tn + p.seg_t[s]);
+        const double r = def.penmax > 0.0 ? def.penmax
+                         : sg.shell      ? (o > 0.0 ? 0.5 * o : 0.25 * std::sqrt(p.seg_area[s]))
+                                         : 0.5 * sg.depth;
+        release = std::max(release, r);
       }
       const double mean = size_sum / std::max<size_t>(1, p.segs->size());
       c.margin = std::max(c.margin, 0.25 * mean);
-      p.reach = tmax + dmax + 0.25 * mean;
+      p.reach = omax + release + 0.25 * mean;
       p.ft.assign(3 * nodes.size(), 0.0);
       p.side.assign(nodes.size(), 0);
       p.p0.assign(nodes.size(), 0.0);
@@ -385,6 +401,15 @@ ContactSet::Hit ContactSet::evaluate(const Iface& c, const Pass& p, size_t i, co
   for (int32_t q = p.cand_ptr[i]; q < p.cand_ptr[i + 1]; ++q) {
     const int s = p.cand[q];
     const ContactSegment& seg = (*p.segs)[s];
+    // Quick rejection: the distance from the plane of the diagonals, against the reach.
+    {
+      const Vec3 a = at(x, seg.n[0]), b = at(x, seg.n[1]), cc = at(x, seg.n[2]), dd = at(x, seg.n[3]);
+      const Vec3 nd = cross(sub(cc, a), sub(dd, b));
+      const double l = norm(nd);
+      const Vec3 mid{0.25 * (a[0] + b[0] + cc[0] + dd[0]), 0.25 * (a[1] + b[1] + cc[1] + dd[1]),
+                     0.25 * (a[2] + b[2] + cc[2] + dd[2])};
+      if (l > 0.0 && std::fabs(dot(sub(xs, mid), nd)) > p.reach * l) continue;
+    }
     const Projection pr = project(x, seg.n, xs);
     if (!pr.inside) continue;
     const double off = 0.5 * (p.node_t[i] + p.seg_t[s]);
@@ -394,7 +419,7 @@ ContactSet::Hit ContactSet::evaluate(const Iface& c, const Pass& p, size_t i, co
       sd = p.side[i] != 0 ? p.side[i] : (pr.d >= 0.0 ? 1 : -1);
       pen = off - sd * pr.d;
       const double size = std::sqrt(p.seg_area[s]);
-      lim = c.def.penmax > 0.0 ? c.def.penmax : (off > 0.0 ? 1.5 * off : 0.25 * size);
+      lim = off + (c.def.penmax > 0.0 ? c.def.penmax : (off > 0.0 ? 0.5 * off : 0.25 * size));
       if (std::fabs(pr.d) < nearest) {
         nearest = std::fabs(pr.d);
         hint = pr.d >= 0.0 ? 1 : -1;
@@ -459,7 +484,7 @@ void ContactSet::initial_penetrations(const Model& model, std::vector<double>& X
 }
 
 void ContactSet::compute(const ForceInput& in) {
-  const auto t0 = Clock::now();
+  const double t0 = thread_seconds();
   if (dt_soft_ == 0.0 && in.dt_hist > 0.0) dt_soft_ = in.dt_hist;
   std::fill(f_.begin(), f_.end(), 0.0);
   // Search where the nodes have moved far enough since the last one (or BSORT cycles passed).
@@ -489,7 +514,7 @@ void ContactSet::compute(const ForceInput& in) {
     c.searched = true;
     c.since_search = 1;
   }
-  const auto t1 = Clock::now();
+  const double t1 = thread_seconds();
   for (Iface& c : ifaces_) {
     c.fs = {0, 0, 0};
     c.fm = {0, 0, 0};
@@ -497,8 +522,8 @@ void ContactSet::compute(const ForceInput& in) {
     const bool active = in.t >= c.def.bt && in.t <= c.def.dt;
     for (Pass& p : c.passes) pass_forces(c, p, in, active);
   }
-  search_s_ += std::chrono::duration<double>(t1 - t0).count();
-  force_s_ += std::chrono::duration<double>(Clock::now() - t1).count();
+  search_s_ += t1 - t0;
+  force_s_ += thread_seconds() - t1;
 }
 
 void ContactSet::pass_forces(Iface& c, Pass& p, const ForceInput& in, bool active) {
@@ -621,6 +646,13 @@ StepLimit ContactSet::finish(const ForceInput& in) {
 }
 
 int ContactSet::size() const { return static_cast<int>(ifaces_.size()); }
+
+int64_t ContactSet::slave_node_count() const {
+  int64_t n = 0;
+  for (const Iface& c : ifaces_)
+    for (const Pass& p : c.passes) n += static_cast<int64_t>(p.nodes.size());
+  return n;
+}
 
 ContactSet::Result ContactSet::result(int i) const {
   const Iface& c = ifaces_[i];

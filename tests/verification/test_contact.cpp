@@ -11,6 +11,8 @@
 //   d. the same block pushed by a horizontal load below mu_s N: it sticks.
 //   e. two identical blocks colliding head-on (surface to surface): the momentum stays zero to
 //      round-off and the response is mirror-symmetric.
+//   f. the same two blocks as one part under single-surface contact: no node of one block gets
+//      into the other, and the energy balance holds within 2 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -196,10 +198,11 @@ TEST(ContactVerification, BlockSticksBelowStaticFriction) {
   EXPECT_LT(ux, 0.01 * free_slide);
 }
 
-TEST(ContactVerification, HeadOnBlocksConserveMomentumAndSymmetry) {
+// Two 3 x 3 x 3 blocks, the second above the first with a gap of h / 1000 (node and element ids
+// + 1000), closing at 2 v0; `single`: both in part 1 with single-surface contact, otherwise
+// parts 1 and 2 with surface-to-surface contact.
+std::string head_on_deck(const Mesh& a, double h, double v0, bool single) {
   CDeck d;
-  const double h = 0.01, v0 = 0.01;
-  const Mesh a = block(3, 3, 3, 3 * h, 3 * h, 3 * h, [](int, int, int) { return std::pair{1, false}; });
   // The second block: the same mesh above the first with a gap of h / 1000, ids + 1000.
   const double gap = 1e-3 * h;
   d.termination(0.006);
@@ -212,21 +215,28 @@ TEST(ContactVerification, HeadOnBlocksConserveMomentumAndSymmetry) {
   d.section(1, 2);
   d.mat_elastic(1, 1000.0, 1e6, 0.3);
   d.part(1, 1, 1);
-  d.part(2, 1, 1);
+  if (!single) d.part(2, 1, 1);
   d.elements(a);
   d.line("*ELEMENT_SOLID");
   for (const Elem& e : a.elems) {
-    std::string row = std::to_string(1000 + e.id) + ", 2";
+    std::string row = std::to_string(1000 + e.id) + (single ? ", 1" : ", 2");
     for (int64_t n : e.n) row += ", " + std::to_string(1000 + n);
     d.line(row);
   }
-  d.contact("*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", 1, 2, 3, 3, 0.0, 0.0, 0.0);
+  if (single) d.contact("*CONTACT_AUTOMATIC_SINGLE_SURFACE", 1, 0, 3, 0, 0.0, 0.0, 0.0);
+  else d.contact("*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", 1, 2, 3, 3, 0.0, 0.0, 0.0);
   for (size_t q = 0; q < a.X.size(); ++q) {
     d.initial_velocity_node(static_cast<int64_t>(q) + 1, 0.0, 0.0, v0);
     d.initial_velocity_node(1000 + static_cast<int64_t>(q) + 1, 0.0, 0.0, -v0);
   }
   d.no_bulk_viscosity();
-  SimRun r(d.write("contact_head_on"));
+  return d.write(single ? "contact_single_surface" : "contact_head_on");
+}
+
+TEST(ContactVerification, HeadOnBlocksConserveMomentumAndSymmetry) {
+  const double h = 0.01, v0 = 0.01, gap = 1e-3 * h;
+  const Mesh a = block(3, 3, 3, 3 * h, 3 * h, 3 * h, [](int, int, int) { return std::pair{1, false}; });
+  SimRun r(head_on_deck(a, h, v0, false));
   const double zmid = 3 * h + 0.5 * gap;
   double worst_p = 0.0, worst_sym = 0.0, mass = 0.0;
   for (size_t q = 0; q < a.X.size(); ++q) mass += r.sim->mass()[r.node(static_cast<int64_t>(q) + 1)];
@@ -253,6 +263,33 @@ TEST(ContactVerification, HeadOnBlocksConserveMomentumAndSymmetry) {
   EXPECT_LT(worst_sym, 1e-8 * h);
   // The blocks rebound: each centre moves away from the other at the end.
   EXPECT_LT(centre_velocity(r, all_ids(a))(2), 0.0);
+}
+
+TEST(ContactVerification, SingleSurfaceKeepsBlocksApartAndBalancesEnergy) {
+  const double h = 0.01, v0 = 0.01;
+  const Mesh a = block(3, 3, 3, 3 * h, 3 * h, 3 * h, [](int, int, int) { return std::pair{1, false}; });
+  SimRun r(head_on_deck(a, h, v0, true));
+  const double e0 = r.sim->energies().total;
+  double worst_err = 0.0, worst_in = 0.0;
+  bool touched = false;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    const neckdyn::Energies e = r.sim->energies();
+    worst_err = std::max(worst_err, std::fabs(e.kinetic + e.internal + e.hourglass + e.sliding - e0) / e0);
+    // The bottom face of the upper block and the top face of the lower one: how far each node is
+    // past the other block's face (positive = inside), relative to the element size.
+    double top_a = -1e300, bottom_b = 1e300;
+    for (int j = 0; j <= 3; ++j)
+      for (int i = 0; i <= 3; ++i) {
+        top_a = std::max(top_a, r.x(a.nid(i, j, 3))(2));
+        bottom_b = std::min(bottom_b, r.x(1000 + a.nid(i, j, 0))(2));
+      }
+    worst_in = std::max(worst_in, (top_a - bottom_b) / h);
+    touched |= r.sim->contacts()->result(0).contacts > 0;
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_LT(worst_in, 0.01) << "no interpenetration beyond 1 % of the element size";
+  EXPECT_LT(worst_err, 0.02);
 }
 
 }  // namespace

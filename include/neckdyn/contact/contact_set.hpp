@@ -53,13 +53,15 @@ class ContactSet final : public ForceProvider {
     int64_t contacts = 0;  // slave nodes in contact
   };
   int size() const;
+  int64_t slave_node_count() const;  // slave nodes of all passes (a node checked twice counts twice)
   Result result(int i) const;
   double energy() const;           // sliding energy, all interfaces (includes friction work)
   double friction_energy() const;  // friction dissipation, all interfaces
   // Initial penetrations found at t = 0 (one line per interface with any: count, worst depth,
   // where, what IGNORE did).
   const std::vector<std::string>& notes() const { return notes_; }
-  // Search statistics: bucket sorts done, seconds spent in search and in force computation.
+  // Search statistics: bucket sorts done, CPU seconds of the computing thread spent in the
+  // search (with the motion check) and in the force computation.
   int64_t searches() const { return searches_; }
   double search_seconds() const { return search_s_; }
   double force_seconds() const { return force_s_; }
