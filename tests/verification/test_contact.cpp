@@ -13,6 +13,10 @@
 //      round-off and the response is mirror-symmetric.
 //   f. the same two blocks as one part under single-surface contact: no node of one block gets
 //      into the other, and the energy balance holds within 2 %.
+//   g. the exterior faces of a block part: 2 (nx ny + ny nz + nz nx) faces, each pointing out of
+//      the block, with the SOFT = 0 factor K A^2 / V = K h of a cube of size h.
+//   h. initial penetrations: IGNORE = 0 moves the slave nodes onto the surface (and reports
+//      them); IGNORE = 1 keeps them without a force, so a block resting in the plane stays at rest.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,10 +58,10 @@ struct CDeck : Deck {
       }
   }
   void contact(const std::string& kw, int ssid, int msid, int sstyp, int mstyp, double fs, double fd, double vdc,
-               int soft = 0) {
+               int soft = 0, int ignore = 0) {
     line(kw + "\n" + std::to_string(ssid) + ", " + std::to_string(msid) + ", " + std::to_string(sstyp) + ", " +
          std::to_string(mstyp) + "\n" + num(fs) + ", " + num(fd) + ", 0.0, 0.0, " + num(vdc) + "\n1.0, 1.0\n" +
-         std::to_string(soft) + ", 0.1");
+         std::to_string(soft) + ", 0.1\n0.0\n1, " + std::to_string(ignore));
   }
 };
 
@@ -102,6 +106,9 @@ struct DropSetup {
   double h = 0.01, E = 1e6, nu = 0.3, rho = 1000.0, t = 0.002;
   int nx = 4, nz = 4;
   Mesh mesh;
+  double lift = 0.0;  // the plane's contact surface at z = lift (> 0: the block starts in it)
+  int ignore = 0;
+  int soft = 0;
   std::string deck(const std::string& name, double v0, double vx, double mu, double g, double gx, double endtim) {
     CDeck d;
     mesh = block(nx, nx, nz, nx * h, nx * h, nz * h, [](int, int, int) { return std::pair{1, false}; });
@@ -112,8 +119,8 @@ struct DropSetup {
     d.mat_elastic(1, rho, E, nu);
     d.part(1, 1, 1);
     d.elements(mesh);
-    d.rigid_plane(2, 2, 2, 0.5 * nx * h, 0.5 * nx * h, nx * h * 1.5, 6, -0.5 * t, t, 1000.0);
-    d.contact("*CONTACT_AUTOMATIC_NODES_TO_SURFACE", 1, 2, 3, 3, mu, mu, 0.0);
+    d.rigid_plane(2, 2, 2, 0.5 * nx * h, 0.5 * nx * h, nx * h * 1.5, 6, lift - 0.5 * t, t, 1000.0);
+    d.contact("*CONTACT_AUTOMATIC_NODES_TO_SURFACE", 1, 2, 3, 3, mu, mu, 0.0, soft, ignore);
     for (size_t q = 0; q < mesh.X.size(); ++q)
       if (v0 != 0.0 || vx != 0.0) d.initial_velocity_node(static_cast<int64_t>(q) + 1, vx, 0.0, -v0);
     // Gravity ramped over 20 ms and the horizontal load from 30 to 50 ms: quasi-static, so
@@ -131,10 +138,13 @@ struct DropSetup {
   }
 };
 
-TEST(ContactVerification, BlockDroppedOnRigidPlaneRebounds) {
+class DropSoft : public ::testing::TestWithParam<int> {};
+
+TEST_P(DropSoft, BlockDroppedOnRigidPlaneRebounds) {
   DropSetup s;
+  s.soft = GetParam();
   const double v0 = 0.01;
-  SimRun r(s.deck("contact_drop", v0, 0.0, 0.0, 0.0, 0.0, 0.012));
+  SimRun r(s.deck("contact_drop_soft" + std::to_string(s.soft), v0, 0.0, 0.0, 0.0, 0.0, 0.012));
   const auto ids = all_ids(s.mesh);
   const double e0 = r.sim->energies().total;
   double worst_pen = 0.0, worst_err = 0.0;
@@ -150,6 +160,7 @@ TEST(ContactVerification, BlockDroppedOnRigidPlaneRebounds) {
   EXPECT_LT(worst_err, 0.01);
   EXPECT_EQ(r.sim->contacts()->result(0).contacts, 0) << "out of contact after the rebound";
 }
+INSTANTIATE_TEST_SUITE_P(ContactVerification, DropSoft, ::testing::Values(0, 1));
 
 TEST(ContactVerification, SlidingBlockDeceleratesAtMuG) {
   DropSetup s;
@@ -290,6 +301,56 @@ TEST(ContactVerification, SingleSurfaceKeepsBlocksApartAndBalancesEnergy) {
   EXPECT_TRUE(touched);
   EXPECT_LT(worst_in, 0.01) << "no interpenetration beyond 1 % of the element size";
   EXPECT_LT(worst_err, 0.02);
+}
+
+TEST(ContactVerification, ExteriorFacesOfABlockPointOutward) {
+  CDeck d;
+  const double h = 0.01, E = 1e6, nu = 0.3;
+  const Mesh m = block(3, 2, 2, 3 * h, 2 * h, 2 * h, [](int, int, int) { return std::pair{1, false}; });
+  d.termination(1e-4);
+  d.nodes(m);
+  d.section(1, 1);
+  d.mat_elastic(1, 1000.0, E, nu);
+  d.part(1, 1, 1);
+  d.elements(m);
+  const neckdyn::Model model = neckdyn::read_deck(d.write("contact_faces"));
+  const auto segs = neckdyn::contact_segments(model, {neckdyn::ContactSide::Kind::Part, 0});
+  ASSERT_EQ(segs.size(), 2u * (3 * 2 + 2 * 2 + 2 * 3));
+  const Vector3d centre(1.5 * h, h, h);
+  const double K = E / (3.0 * (1.0 - 2.0 * nu));
+  for (const auto& sg : segs) {
+    Vector3d c = Vector3d::Zero();
+    for (int32_t n : sg.n) c += Vector3d(model.node_x[n][0], model.node_x[n][1], model.node_x[n][2]) / 4.0;
+    auto X = [&](int k) { return Vector3d(model.node_x[sg.n[k]][0], model.node_x[sg.n[k]][1], model.node_x[sg.n[k]][2]); };
+    const Vector3d normal = (X(2) - X(0)).cross(X(3) - X(1));
+    EXPECT_GT(normal.dot(c - centre), 0.0) << "faces point out of the block";
+    EXPECT_NEAR(sg.stiffness, K * h, 1e-9 * K * h);
+    EXPECT_FALSE(sg.shell);
+  }
+}
+
+TEST(ContactVerification, InitialPenetrationIgnore0MovesNodesOntoTheSurface) {
+  DropSetup s;
+  s.lift = 0.1 * s.h;  // the block's bottom layer of nodes starts 1 mm inside the plane
+  s.ignore = 0;
+  SimRun r(s.deck("contact_ignore0", 0.0, 0.0, 0.0, 0.0, 0.0, 1e-3));
+  const auto& notes = r.sim->contacts()->notes();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find(" 25 initially penetrating slave nodes"), std::string::npos) << notes[0];
+  for (int64_t id : s.mesh.nodes_where([](int, int, int k) { return k == 0; }))
+    EXPECT_NEAR(r.x(id)(2), s.lift, 1e-12);
+}
+
+TEST(ContactVerification, InitialPenetrationIgnore1KeepsItWithoutForce) {
+  DropSetup s;
+  s.lift = 0.1 * s.h;
+  s.ignore = 1;
+  SimRun r(s.deck("contact_ignore1", 0.0, 0.0, 0.0, 0.0, 0.0, 2e-3));
+  ASSERT_EQ(r.sim->contacts()->notes().size(), 1u);
+  EXPECT_NE(r.sim->contacts()->notes()[0].find("kept and tracked (IGNORE = 1)"), std::string::npos);
+  while (!r.sim->finished()) r.sim->step();
+  // Without the initial penetration subtracted the bottom nodes would be pushed out by 1 mm.
+  for (int64_t id : all_ids(s.mesh)) EXPECT_NEAR(r.x(id)(2), s.mesh.X[id - 1][2], 1e-9);
 }
 
 }  // namespace
