@@ -15,6 +15,8 @@
 //      into the other, and the energy balance holds within 2 %.
 //   g. the exterior faces of a block part: 2 (nx ny + ny nz + nz nx) faces, each pointing out of
 //      the block, with the SOFT = 0 factor K A^2 / V = K h of a cube of size h.
+//   i. outputs: rcforc.csv's slave and master forces are equal and opposite and push the block
+//      up during the impact; sleout.csv's total is glstat.csv's sliding energy.
 //   h. initial penetrations: IGNORE = 0 moves the slave nodes onto the surface (and reports
 //      them); IGNORE = 1 keeps them without a force, so a block resting in the plane stays at rest.
 #include <gtest/gtest.h>
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "neckdyn/contact/contact_set.hpp"
+#include "neckdyn/output/writers.hpp"
 #include "reference.hpp"
 
 namespace {
@@ -109,6 +112,7 @@ struct DropSetup {
   double lift = 0.0;  // the plane's contact surface at z = lift (> 0: the block starts in it)
   int ignore = 0;
   int soft = 0;
+  bool outputs = false;  // *DATABASE_RCFORC, *DATABASE_SLEOUT, *DATABASE_GLSTAT every 0.1 ms
   std::string deck(const std::string& name, double v0, double vx, double mu, double g, double gx, double endtim) {
     CDeck d;
     mesh = block(nx, nx, nz, nx * h, nx * h, nz * h, [](int, int, int) { return std::pair{1, false}; });
@@ -134,6 +138,8 @@ struct DropSetup {
       d.line("*LOAD_BODY_X\n2, " + num(gx));
     }
     d.no_bulk_viscosity();
+    if (outputs)
+      for (const char* kw : {"*DATABASE_RCFORC", "*DATABASE_SLEOUT", "*DATABASE_GLSTAT"}) d.line(std::string(kw) + "\n1.0e-4");
     return d.write(name);
   }
 };
@@ -351,6 +357,57 @@ TEST(ContactVerification, InitialPenetrationIgnore1KeepsItWithoutForce) {
   while (!r.sim->finished()) r.sim->step();
   // Without the initial penetration subtracted the bottom nodes would be pushed out by 1 mm.
   for (int64_t id : all_ids(s.mesh)) EXPECT_NEAR(r.x(id)(2), s.mesh.X[id - 1][2], 1e-9);
+}
+
+// Rows of a CSV file as numbers (header checked against `header`).
+std::vector<std::vector<double>> read_csv(const std::string& path, const std::string& header) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, header) << path;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(ContactVerification, RcforcAndSleoutOutputs) {
+  DropSetup s;
+  s.outputs = true;
+  SimRun r(s.deck("contact_outputs", 0.01, 0.0, 0.0, 0.0, 0.0, 0.006));
+  namespace fs = std::filesystem;
+  const std::string dir = (fs::temp_directory_path() / ("neckdyn_contact_out_" + std::to_string(::getpid()))).string();
+  {
+    neckdyn::RunOutputs out(dir, *r.sim);
+    out.sample(*r.sim);
+    while (!r.sim->finished()) {
+      r.sim->step();
+      out.sample(*r.sim);
+    }
+    out.finish(*r.sim);
+  }
+  const auto rc = read_csv(dir + "/rcforc.csv",
+                           "time,interface,slave_fx,slave_fy,slave_fz,master_fx,master_fy,master_fz,contacts");
+  ASSERT_GT(rc.size(), 10u);
+  double peak = 0.0;
+  for (const auto& row : rc) {
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(row[2 + d], -row[5 + d], 1e-12 * (1.0 + std::fabs(row[2 + d])));
+    peak = std::max(peak, row[4]);
+    EXPECT_GE(row[4], 0.0);
+  }
+  EXPECT_GT(peak, 0.0);
+  const auto sl = read_csv(dir + "/sleout.csv", "time,interface,slave,master,friction,total");
+  const auto gl = read_csv(dir + "/glstat.csv",
+                           "time,kinetic,internal,hourglass,damping,external_work,total,energy_error,added_mass,dt,"
+                           "sliding,friction");
+  ASSERT_EQ(sl.size(), gl.size());
+  for (size_t i = 0; i < sl.size(); ++i) EXPECT_NEAR(sl[i][5], gl[i][10], 1e-9 * (1.0 + std::fabs(gl[i][10])));
+  fs::remove_all(dir);
 }
 
 }  // namespace
