@@ -17,6 +17,8 @@
 //      the block, with the SOFT = 0 factor K A^2 / V = K h of a cube of size h.
 //   i. outputs: rcforc.csv's slave and master forces are equal and opposite and push the block
 //      up during the impact; sleout.csv's total is glstat.csv's sliding energy.
+//   j. determinism: a contact run of more than 1024 solids (the element pass threaded) gives
+//      bitwise the same positions and sliding energy on 1 and 2 threads.
 //   h. initial penetrations: IGNORE = 0 moves the slave nodes onto the surface (and reports
 //      them); IGNORE = 1 keeps them without a force, so a block resting in the plane stays at rest.
 #include <gtest/gtest.h>
@@ -408,6 +410,29 @@ TEST(ContactVerification, RcforcAndSleoutOutputs) {
   ASSERT_EQ(sl.size(), gl.size());
   for (size_t i = 0; i < sl.size(); ++i) EXPECT_NEAR(sl[i][5], gl[i][10], 1e-9 * (1.0 + std::fabs(gl[i][10])));
   fs::remove_all(dir);
+}
+
+TEST(ContactVerification, BitwiseIdenticalOnOneAndTwoThreads) {
+  DropSetup s;
+  s.nx = 11;
+  s.nz = 9;  // 1089 solids: the element pass runs on several threads
+  s.soft = 1;
+  const std::string deck = s.deck("contact_threads", 0.05, 0.02, 0.3, 0.0, 0.0, 1.0);
+  std::vector<double> x[2];
+  double sliding[2] = {0, 0}, friction[2] = {0, 0};
+  for (int t = 0; t < 2; ++t) {
+    SimRun r(deck, t + 1);
+    for (int c = 0; c < 60; ++c) r.sim->step();
+    x[t] = r.sim->x();
+    sliding[t] = r.sim->energies().sliding;
+    friction[t] = r.sim->energies().friction;
+    EXPECT_GT(r.sim->contacts()->result(0).contacts, 0);
+  }
+  ASSERT_EQ(x[0].size(), x[1].size());
+  for (size_t i = 0; i < x[0].size(); ++i) ASSERT_EQ(x[0][i], x[1][i]) << "coordinate " << i;
+  EXPECT_EQ(sliding[0], sliding[1]);
+  EXPECT_EQ(friction[0], friction[1]);
+  EXPECT_GT(friction[0], 0.0);
 }
 
 }  // namespace
