@@ -451,7 +451,8 @@ void ContactSet::initial_penetrations(const Model& model, std::vector<double>& X
       for (size_t i = 0; i < p.nodes.size(); ++i) {
         const Hit h = evaluate(c, p, i, X.data());
         p.side[i] = h.side;
-        if (h.seg < 0) continue;
+        // A node on the surface to round-off (1e-9 of the segment's size) is touching, not in it.
+        if (h.seg < 0 || h.pen <= 1e-9 * std::sqrt(p.seg_area[h.seg])) continue;
         ++count;
         if (h.pen > worst) {
           worst = h.pen;
@@ -472,9 +473,10 @@ void ContactSet::initial_penetrations(const Model& model, std::vector<double>& X
       if (moved == count) what = "moved back onto the surface (IGNORE = 0)";
       else if (moved > 0) what = fmt::format("{} moved back onto the surface (IGNORE = 0), {} on rigid bodies kept and tracked", moved, count - moved);
       else what = fmt::format("kept and tracked (IGNORE = {})", c.def.ignore);
-      notes_.push_back(fmt::format("{}:{}: {} {}{}: {} initially penetrating {} nodes, deepest {:.6g} at node {} "
+      notes_.push_back(fmt::format("{}:{}: {}{}{}: {} initially penetrating {} nodes, deepest {:.6g} at node {} "
                                    "(segment {} {} {} {}); {}",
-                                   c.def.loc.file, c.def.loc.line, c.def.keyword, c.def.id,
+                                   c.def.loc.file, c.def.loc.line, c.def.keyword,
+                                   c.def.id != 0 ? fmt::format(" {}", c.def.id) : std::string(),
                                    p.reverse ? " (master nodes)" : "", count, p.reverse ? "master" : "slave", worst,
                                    model.node_ids[worst_node], model.node_ids[sn[0]], model.node_ids[sn[1]],
                                    model.node_ids[sn[2]], model.node_ids[sn[3]], what));

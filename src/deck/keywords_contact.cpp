@@ -162,7 +162,9 @@ void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
   using T = ContactInterface::Type;
   const bool tied = kind.type == T::TiedNodesToSurface || kind.type == T::TiedSurfaceToSurface;
   const bool single = kind.type == T::SingleSurface;
-  while (r.has_data()) {
+  // One interface per keyword block (as LS-DYNA reads it): the ID card, cards 1-3, then the
+  // optional cards A, B, C while lines are left; a line after card C is an error.
+  {
     ContactInterface ci;
     ci.type = kind.type;
     ci.offset = kind.offset;
@@ -181,8 +183,9 @@ void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
     if (r.has_data()) ca = r.next(card_a);
     if (r.has_data()) cb = r.next(card_b);
     if (r.has_data()) cc = r.next(card_c);
+    r.expect_end();
     bool bad = !c1.ok() || !c2.ok() || !c3.ok() || (ca && !ca->ok()) || (cb && !cb->ok()) || (cc && !cc->ok());
-    if (!c1.ok()) continue;
+    if (!c1.ok()) return;
     const bool nodes_slave = kind.type == T::NodesToSurface || kind.type == T::TiedNodesToSurface;
     bad |= !check_set_type(r, c1, "SSTYP", nodes_slave);
     if (!single) bad |= !check_set_type(r, c1, "MSTYP", false);
@@ -255,7 +258,7 @@ void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
       bad |= reject_nonzero(r, *cc, "FLANGL", "flange angles are not available");
       bad |= reject_nonzero(r, *cc, "CID_RCF", "local systems for the resultants are not available");
     }
-    if (bad) continue;
+    if (bad) return;
     ci.fs = c2.real("FS");
     ci.fd = c2.real("FD");
     ci.dc = c2.real("DC");
