@@ -129,11 +129,6 @@ void read_set_segment(CardReader& r, DeckState& s, bool titled) {
 
 // ---------------------------------------------------------------------------------------------
 // *CONTACT_...
-struct ContactKind {
-  ContactInterface::Type type;
-  bool offset;
-};
-
 // The set type codes each side accepts (LS-DYNA SSTYP/MSTYP): 0 segment set, 2 part set,
 // 3 part, 4 node set.
 bool check_set_type(CardReader& r, const Card& c, const std::string& field, bool node_set_ok) {
@@ -145,7 +140,7 @@ bool check_set_type(CardReader& r, const Card& c, const std::string& field, bool
   return false;
 }
 
-void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
+void read_contact(CardReader& r, DeckState& s, ContactInterface::Type type, bool with_id) {
   static const CardSpec id_card{I("CID"), A("HEADING", 70)};
   static const CardSpec card1{I("SSID").in(Range::non_negative()), I("MSID").in(Range::non_negative()), I("SSTYP"),
                               I("MSTYP"), I("SBOXID"), I("MBOXID"), I("SPR"), I("MPR")};
@@ -160,14 +155,12 @@ void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
   static const CardSpec card_c{I("IGAP").def(1), I("IGNORE"), F("DPRFAC"), F("DTSTIF"), F("UNUSED5"), F("UNUSED6"),
                                F("FLANGL"), I("CID_RCF")};
   using T = ContactInterface::Type;
-  const bool tied = kind.type == T::TiedNodesToSurface || kind.type == T::TiedSurfaceToSurface;
-  const bool single = kind.type == T::SingleSurface;
+  const bool single = type == T::SingleSurface;
   // One interface per keyword block (as LS-DYNA reads it): the ID card, cards 1-3, then the
   // optional cards A, B, C while lines are left; a line after card C is an error.
   {
     ContactInterface ci;
-    ci.type = kind.type;
-    ci.offset = kind.offset;
+    ci.type = type;
     ci.keyword = r.keyword();
     if (with_id) {
       const Card id = r.next(id_card);
@@ -186,7 +179,7 @@ void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
     r.expect_end();
     bool bad = !c1.ok() || !c2.ok() || !c3.ok() || (ca && !ca->ok()) || (cb && !cb->ok()) || (cc && !cc->ok());
     if (!c1.ok()) return;
-    const bool nodes_slave = kind.type == T::NodesToSurface || kind.type == T::TiedNodesToSurface;
+    const bool nodes_slave = type == T::NodesToSurface;
     bad |= !check_set_type(r, c1, "SSTYP", nodes_slave);
     if (!single) bad |= !check_set_type(r, c1, "MSTYP", false);
     if (c1.integer("SSID") == 0) {
@@ -286,7 +279,6 @@ void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
       ci.igap = static_cast<int>(cc->integer("IGAP"));
       ci.ignore = static_cast<int>(cc->integer("IGNORE"));
     }
-    if (tied) ci.fs = ci.fd = 0.0;
     ci.loc = loc_of(c1);
     s.model.contacts.push_back(ci);
     PendingContact p;
@@ -298,10 +290,10 @@ void read_contact(CardReader& r, DeckState& s, ContactKind kind, bool with_id) {
   }
 }
 
-void add_contact(Registry& reg, const std::string& base, ContactKind kind) {
-  reg[base] = [kind](CardReader& r, DeckState& s) { read_contact(r, s, kind, false); };
+void add_contact(Registry& reg, const std::string& base, ContactInterface::Type type) {
+  reg[base] = [type](CardReader& r, DeckState& s) { read_contact(r, s, type, false); };
   for (const char* opt : {"_ID", "_TITLE"})
-    reg[base + opt] = [kind](CardReader& r, DeckState& s) { read_contact(r, s, kind, true); };
+    reg[base + opt] = [type](CardReader& r, DeckState& s) { read_contact(r, s, type, true); };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -527,9 +519,9 @@ void add_contact_keywords(Registry& reg) {
   for (const char* n : {"*MAT_NULL", "*MAT_009"}) add_titled(reg, n, read_mat_null);
   add_titled(reg, "*SET_SEGMENT", read_set_segment);
   using T = ContactInterface::Type;
-  add_contact(reg, "*CONTACT_AUTOMATIC_NODES_TO_SURFACE", {T::NodesToSurface, false});
-  add_contact(reg, "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", {T::SurfaceToSurface, false});
-  add_contact(reg, "*CONTACT_AUTOMATIC_SINGLE_SURFACE", {T::SingleSurface, false});
+  add_contact(reg, "*CONTACT_AUTOMATIC_NODES_TO_SURFACE", T::NodesToSurface);
+  add_contact(reg, "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", T::SurfaceToSurface);
+  add_contact(reg, "*CONTACT_AUTOMATIC_SINGLE_SURFACE", T::SingleSurface);
 }
 
 }  // namespace neckdyn::deck

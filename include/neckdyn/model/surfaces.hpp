@@ -44,10 +44,8 @@ struct ContactSide {
 
 // *CONTACT_...: the fields of LS-DYNA's cards 1-3 and optional cards A and C that neckdyn uses.
 struct ContactInterface {
-  enum class Type : uint8_t { NodesToSurface, SurfaceToSurface, SingleSurface, TiedNodesToSurface,
-                              TiedSurfaceToSurface };
+  enum class Type : uint8_t { NodesToSurface, SurfaceToSurface, SingleSurface };
   Type type = Type::NodesToSurface;
-  bool offset = false;  // _OFFSET of the tied contacts: the gap is kept, nodes are not moved
   std::string keyword;
   int64_t id = 0;       // CID of the _ID card, 0 when none
   std::string heading;
@@ -59,8 +57,8 @@ struct ContactInterface {
   double sofscl = 0.1;
   int bsort = 0;      // cycles between bucket sorts (0: automatic from the nodes' motion)
   double penmax = 0;  // penetration beyond which a node is released (0: the default limit)
-  int igap = 1;
-  int ignore = 0;
+  int igap = 1;    // read; no effect in an explicit run
+  int ignore = 0;  // initial penetrations: 0 move the slave nodes back, 1 and 2 keep and track
   SourceLoc loc;
 };
 
