@@ -19,6 +19,8 @@
 //      up during the impact; sleout.csv's total is glstat.csv's sliding energy.
 //   j. determinism: a contact run of more than 1024 solids (the element pass threaded) gives
 //      bitwise the same positions and sliding energy on 1 and 2 threads.
+//   k. a free rigid shell plate (a bone) hitting a block at rest: once they separate, the total
+//      momentum (block nodes + rigid body) is the plate's initial momentum to round-off.
 //   h. initial penetrations: IGNORE = 0 moves the slave nodes onto the surface (and reports
 //      them); IGNORE = 1 keeps them without a force, so a block resting in the plane stays at rest.
 #include <gtest/gtest.h>
@@ -44,10 +46,10 @@ struct CDeck : Deck {
   // A square rigid plane of n x n shells of thickness t, centred at (cx, cy), its mid-surface at
   // z = z0, all six dofs held (CMO = 1, CON1 = CON2 = 7).
   void rigid_plane(int pid, int secid, int mid, double cx, double cy, double half, int n, double z0, double t,
-                   double rho) {
+                   double rho, bool held = true) {
     line("*SECTION_SHELL\n" + std::to_string(secid) + ", 2\n" + num(t) + ", " + num(t) + ", " + num(t) + ", " +
          num(t));
-    line("*MAT_RIGID\n" + std::to_string(mid) + ", " + num(rho) + ", 1.0e9, 0.3\n1.0, 7, 7");
+    line("*MAT_RIGID\n" + std::to_string(mid) + ", " + num(rho) + ", 1.0e9, 0.3\n" + (held ? "1.0, 7, 7" : "0.0, 0, 0"));
     line("*PART\nplane\n" + std::to_string(pid) + ", " + std::to_string(secid) + ", " + std::to_string(mid));
     line("*NODE");
     for (int j = 0; j <= n; ++j)
@@ -433,6 +435,43 @@ TEST(ContactVerification, BitwiseIdenticalOnOneAndTwoThreads) {
   EXPECT_EQ(sliding[0], sliding[1]);
   EXPECT_EQ(friction[0], friction[1]);
   EXPECT_GT(friction[0], 0.0);
+}
+
+TEST(ContactVerification, FreeRigidPlateHitsBlockMomentumConserved) {
+  CDeck d;
+  const double h = 0.01, t = 0.002, V = 0.01;
+  const Mesh m = block(3, 3, 3, 3 * h, 3 * h, 3 * h, [](int, int, int) { return std::pair{1, false}; });
+  d.termination(0.008);
+  d.timestep(0.5);
+  d.nodes(m);
+  d.section(1, 2);
+  d.mat_elastic(1, 1000.0, 1e6, 0.3);
+  d.part(1, 1, 1);
+  d.elements(m);
+  // The plate: 4 x 4 shells under the block, touching it, free, moving up at V.
+  d.rigid_plane(2, 2, 2, 1.5 * h, 1.5 * h, 2.5 * h, 4, -0.5 * t, t, 3000.0, false);
+  d.line("*INITIAL_VELOCITY_RIGID_BODY\n2, 0.0, 0.0, " + num(V));
+  d.contact("*CONTACT_AUTOMATIC_NODES_TO_SURFACE", 1, 2, 3, 3, 0.0, 0.0, 0.0);
+  d.no_bulk_viscosity();
+  SimRun r(d.write("contact_free_plate"));
+  ASSERT_EQ(r.sim->rigid_body_count(), 1);
+  const double M = r.sim->rigid_body_result(0).mass;
+  const double p0 = M * V;
+  bool touched = false;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    touched |= r.sim->contacts()->result(0).contacts > 0;
+  }
+  ASSERT_TRUE(touched);
+  ASSERT_EQ(r.sim->contacts()->result(0).contacts, 0) << "separated at the end";
+  Vector3d p = Vector3d::Zero();
+  for (int64_t id : all_ids(m)) p += r.sim->mass()[r.node(id)] * r.v(id);
+  const double pz_block = p(2);
+  p(2) += M * r.sim->rigid_body_result(0).v[2];
+  EXPECT_NEAR(p(2), p0, 1e-10 * p0);
+  EXPECT_NEAR(p(0), 0.0, 1e-10 * p0);
+  EXPECT_NEAR(p(1), 0.0, 1e-10 * p0);
+  EXPECT_GT(pz_block, 0.5 * p0) << "the block took most of the momentum";
 }
 
 }  // namespace
