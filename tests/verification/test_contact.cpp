@@ -21,6 +21,8 @@
 //      bitwise the same positions and sliding energy on 1 and 2 threads.
 //   k. a free rigid shell plate (a bone) hitting a block at rest: once they separate, the total
 //      momentum (block nodes + rigid body) is the plate's initial momentum to round-off.
+//   l. *MAT_NULL shells as a contact skin on the block's bottom: they add area x thickness x RO
+//      to the nodes, and as the slave surface (stiffness from YM) they make the block rebound.
 //   h. initial penetrations: IGNORE = 0 moves the slave nodes onto the surface (and reports
 //      them); IGNORE = 1 keeps them without a force, so a block resting in the plane stays at rest.
 #include <gtest/gtest.h>
@@ -472,6 +474,49 @@ TEST(ContactVerification, FreeRigidPlateHitsBlockMomentumConserved) {
   EXPECT_NEAR(p(0), 0.0, 1e-10 * p0);
   EXPECT_NEAR(p(1), 0.0, 1e-10 * p0);
   EXPECT_GT(pz_block, 0.5 * p0) << "the block took most of the momentum";
+}
+
+TEST(ContactVerification, NullShellSkinCarriesTheContact) {
+  DropSetup s;
+  const double tskin = 0.001, rho_skin = 500.0;
+  s.lift = -0.5 * tskin;  // the plane's contact surface touches the skin's (half its thickness below the block)
+  // The deck of the drop test, with the block's bottom faces as *MAT_NULL shells (part 3) and the
+  // contact's slave side those shells instead of the block.
+  std::string deck = s.deck("contact_null_skin_base", 0.01, 0.0, 0.0, 0.0, 0.0, 0.012);
+  std::ifstream in(deck);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string k = text.str();
+  const std::string old_contact = "*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n1, 2, 3, 3";
+  ASSERT_NE(k.find(old_contact), std::string::npos);
+  k.replace(k.find(old_contact), old_contact.size(), "*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n3, 2, 3, 3");
+  std::string skin = "*SECTION_SHELL\n3, 2\n" + num(tskin) + "\n*MAT_NULL\n3, " + num(rho_skin) +
+                     ", 0.0, 0.0, 0.0, 0.0, 1.0e6, 0.3\n*PART\nskin\n3, 3, 3\n*ELEMENT_SHELL\n";
+  int64_t eid = 800000;
+  for (int j = 0; j < s.nx; ++j)
+    for (int i = 0; i < s.nx; ++i)
+      skin += std::to_string(eid++) + ", 3, " + std::to_string(s.mesh.nid(i, j, 0)) + ", " +
+              std::to_string(s.mesh.nid(i, j + 1, 0)) + ", " + std::to_string(s.mesh.nid(i + 1, j + 1, 0)) + ", " +
+              std::to_string(s.mesh.nid(i + 1, j, 0)) + "\n";
+  k.replace(k.rfind("*END"), 4, skin + "*END");
+  const std::string path = deck.substr(0, deck.size() - 7) + ".k";  // contact_null_skin.k
+  std::ofstream(path) << k;
+  SimRun r(path);
+  const auto ids = all_ids(s.mesh);
+  double mass = 0.0;
+  for (int64_t id : ids) mass += r.sim->mass()[r.node(id)];
+  const double block_mass = s.rho * std::pow(s.nx * s.h, 2) * s.nz * s.h;
+  const double skin_mass = rho_skin * std::pow(s.nx * s.h, 2) * tskin;
+  EXPECT_NEAR(mass, block_mass + skin_mass, 1e-9 * mass);
+  double worst_pen = 0.0;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    // The skin's contact surface is half its thickness below the block's bottom, the plane's at
+    // s.lift = -tskin / 2: a node below z = 0 has penetrated.
+    for (int64_t id : ids) worst_pen = std::max(worst_pen, -r.x(id)(2));
+  }
+  EXPECT_GT(centre_velocity(r, ids)(2), 0.9 * 0.01) << "the block rebounds on its skin";
+  EXPECT_LT(worst_pen, 0.01 * s.h);
 }
 
 }  // namespace
