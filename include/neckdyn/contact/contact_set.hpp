@@ -35,10 +35,14 @@ std::vector<ContactSegment> contact_segments(const Model& model, const ContactSi
 
 class ContactSet final : public ForceProvider {
  public:
-  // X: reference coordinates, mass: the nodal masses (for SOFT = 1 and VDC), rigid: true for the
-  // nodes on rigid bodies. With IGNORE = 0, initially penetrating slave nodes that are not on
-  // rigid bodies are moved back onto the surface in X; they are listed in notes().
+  // X: reference coordinates (3 per node); rigid: 1 for the nodes on rigid bodies (empty: found
+  // from the model's rigid parts, extra nodes and nodal rigid bodies). With IGNORE = 0,
+  // initially penetrating slave nodes that are not on rigid bodies are moved back onto the
+  // surface in X; every interface with initial penetrations gets a line in notes(). The nodal
+  // masses (SOFT = 1, VDC) come with each force pass (ForceInput::mass).
   ContactSet(const Model& model, std::vector<double>& X, const std::vector<uint8_t>& rigid);
+  ~ContactSet() override;
+  ContactSet(ContactSet&&) noexcept;
 
   Route route() const override { return Route::Rows; }
   void compute(const ForceInput& in) override;
@@ -91,10 +95,6 @@ class ContactSet final : public ForceProvider {
   std::vector<std::string> notes_;
   int64_t searches_ = 0;
   double search_s_ = 0.0, force_s_ = 0.0;
-
- public:
-  ~ContactSet() override;
-  ContactSet(ContactSet&&) noexcept;
 };
 
 }  // namespace neckdyn
