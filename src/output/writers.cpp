@@ -1,5 +1,7 @@
 #include "neckdyn/output/writers.hpp"
 
+#include "neckdyn/contact/contact_set.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -49,19 +51,26 @@ std::string g(double v) { return fmt::format("{:.9g}", v); }
 
 // ---- the CSV forms of the databases ----------------------------------------------------------
 
+// With contact, glstat.csv has the sliding energy and its friction part as two more columns.
 class CsvGlstat final : public RecordForm<GlstatRecord> {
  public:
-  explicit CsvGlstat(const std::string& dir)
-      : f_(dir + "/glstat.csv", "time,kinetic,internal,hourglass,damping,external_work,total,energy_error,added_mass,dt") {}
+  CsvGlstat(const std::string& dir, bool contact)
+      : contact_(contact),
+        f_(dir + "/glstat.csv", std::string("time,kinetic,internal,hourglass,damping,external_work,total,energy_error,"
+                                            "added_mass,dt") +
+                                    (contact ? ",sliding,friction" : "")) {}
   void write(const GlstatRecord& r) override {
     const Energies& e = r.energies;
-    f_.write(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", g(r.t), g(e.kinetic), g(e.internal), g(e.hourglass),
-                         g(e.damping), g(e.external_work), g(e.total), g(e.energy_error), g(r.sim.added_mass()),
-                         g(r.sim.dt())));
+    std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", g(r.t), g(e.kinetic), g(e.internal),
+                                  g(e.hourglass), g(e.damping), g(e.external_work), g(e.total), g(e.energy_error),
+                                  g(r.sim.added_mass()), g(r.sim.dt()));
+    if (contact_) row += fmt::format(",{},{}", g(e.sliding), g(e.friction));
+    f_.write(row + "\n");
     f_.flush();
   }
 
  private:
+  bool contact_;
   CsvFile f_;
 };
 
@@ -216,6 +225,60 @@ class CsvJntforc final : public RecordForm<JntforcRecord> {
   CsvFile f_;
 };
 
+// The contact interfaces' results (rcforc: resultant forces; sleout: sliding energies), one row
+// per interface, numbered by the card's id or else by its position.
+struct ContactRecord {
+  const Simulation& sim;
+  double t;
+  std::vector<ContactSet::Result> interfaces;
+};
+
+int64_t interface_id(const Model& m, size_t i) { return m.contacts[i].id != 0 ? m.contacts[i].id : static_cast<int64_t>(i) + 1; }
+
+class CsvRcforc final : public RecordForm<ContactRecord> {
+ public:
+  explicit CsvRcforc(const std::string& dir)
+      : f_(dir + "/rcforc.csv", "time,interface,slave_fx,slave_fy,slave_fz,master_fx,master_fy,master_fz,contacts") {}
+  void write(const ContactRecord& r) override {
+    std::string block;
+    for (size_t i = 0; i < r.interfaces.size(); ++i) {
+      const ContactSet::Result& c = r.interfaces[i];
+      block += fmt::format("{},{},{},{},{},{},{},{},{}\n", g(r.t), interface_id(r.sim.model(), i), g(c.slave_force[0]),
+                           g(c.slave_force[1]), g(c.slave_force[2]), g(c.master_force[0]), g(c.master_force[1]),
+                           g(c.master_force[2]), c.contacts);
+    }
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+class CsvSleout final : public RecordForm<ContactRecord> {
+ public:
+  explicit CsvSleout(const std::string& dir) : f_(dir + "/sleout.csv", "time,interface,slave,master,friction,total") {}
+  void write(const ContactRecord& r) override {
+    std::string block;
+    for (size_t i = 0; i < r.interfaces.size(); ++i) {
+      const ContactSet::Result& c = r.interfaces[i];
+      block += fmt::format("{},{},{},{},{},{}\n", g(r.t), interface_id(r.sim.model(), i), g(c.slave_energy),
+                           g(c.master_energy), g(c.friction_energy), g(c.slave_energy + c.master_energy));
+    }
+    f_.write(block);
+    f_.flush();
+  }
+
+ private:
+  CsvFile f_;
+};
+
+ContactRecord contact_record(const Simulation& sim) {
+  ContactRecord r{sim, sim.time(), {}};
+  for (int i = 0; i < sim.contacts()->size(); ++i) r.interfaces.push_back(sim.contacts()->result(i));
+  return r;
+}
+
 // ---- the records ------------------------------------------------------------------------------
 
 GlstatRecord glstat_record(const Simulation& sim) { return {sim, sim.time(), sim.energies()}; }
@@ -369,7 +432,11 @@ RunOutputs::RunOutputs(const std::string& dir, const Simulation& sim, const D3pl
   auto log = std::make_unique<EnergyErrorLog>();
   o.energy_log = log.get();
   glstat->add(std::move(log));
-  glstat->add(std::make_unique<CsvGlstat>(dir));
+  glstat->add(std::make_unique<CsvGlstat>(dir, sim.contacts() != nullptr));
+  if (sim.contacts()) {  // *DATABASE_RCFORC, *DATABASE_SLEOUT: only when asked
+    if (req.rcforc.given) add_database(o.writers, req.rcforc.dt, contact_record)->add(std::make_unique<CsvRcforc>(dir));
+    if (req.sleout.given) add_database(o.writers, req.sleout.dt, contact_record)->add(std::make_unique<CsvSleout>(dir));
+  }
   auto* matsum = add_database(o.writers, dt_of(req.matsum), matsum_record);
   matsum->add(std::make_unique<CsvMatsum>(dir));
   Database<NodoutRecord>* nodout = nullptr;
@@ -418,6 +485,8 @@ RunOutputs::RunOutputs(const std::string& dir, const Simulation& sim, const D3pl
   if (nodout) nodout->add(lsdyna_nodout(dir, sim, header));
   if (rbdout) rbdout->add(lsdyna_rbdout(dir, sim, header));
   if (deforc) deforc->add(lsdyna_deforc(dir, sim, header, o.deforc_elements));
+  if (sim.contacts())  // initial penetrations found at t = 0 (LS-DYNA lists them in its messag file)
+    for (const std::string& note : sim.contacts()->notes()) std::fprintf(stderr, "contact: %s\n", note.c_str());
 }
 
 RunOutputs::~RunOutputs() = default;

@@ -43,6 +43,7 @@ RigidSet::RigidSet(const Model& model, const std::vector<double>& X, std::vector
   name_bodies(b);
   if (ids_.empty()) return;
   collect_element_points(b);
+  collect_shell_points(b);
   collect_node_points(b, node_mass);
   make_bodies(b);
   set_initial_states(b);
@@ -148,6 +149,32 @@ void RigidSet::collect_element_points(Build& b) {
     }
   }
 }
+
+// Rigid shells: their nodes join their bodies; area x thickness x density, lumped equally on the
+// nodes, are mass points (unless *PART_INERTIA gives the part's properties or the part keeps its
+// lead's, as for solids).
+void RigidSet::collect_shell_points(Build& b) {
+  const Model& model = b.model;
+  for (const ShellElement& el : model.shells) {
+    const int body = b.groups.body_of_part(el.part);
+    if (body < 0) continue;
+    const int npe = el.triangle() ? 3 : 4;
+    for (int k = 0; k < npe; ++k) claim(model, el.nodes[k], body, el.loc);
+    if (b.inertia_of_part[el.part] >= 0 || b.keeps_lead[el.part]) continue;
+    const double rho = std::get<MatRigid>(model.materials[model.parts[el.part].material].data).rho;
+    const Vector3d x0 = b.point(el.nodes[0]), x1 = b.point(el.nodes[1]);
+    const Vector3d x2 = b.point(el.nodes[2]), x3 = b.point(el.nodes[3]);
+    const double area = 0.5 * (x2 - x0).cross(x3 - x1).norm();
+    double t = 0.0;
+    for (int k = 0; k < npe; ++k) t += el.thickness[k] / npe;
+    if (!(area * t > 0.0))
+      throw SetupError(fmt::format("{}: *ELEMENT_SHELL {} (rigid part {}): zero area or thickness", where(el.loc),
+                                   el.id, model.parts[el.part].id));
+    for (int k = 0; k < npe; ++k) {
+      b.pts[body].push_back(b.point(el.nodes[k]));
+      b.pms[body].push_back(rho * area * t / npe);
+    }
+  }
 
 // *CONSTRAINED_EXTRA_NODES and the nodal rigid bodies' nodes join their bodies; the nodal masses
 // of each body's nodes (deformable elements attached there and *ELEMENT_MASS) are mass points,

@@ -98,6 +98,7 @@ class RigidSet {
   void name_bodies(Build& b);
   void claim(const Model& model, int32_t node, int body, const SourceLoc& loc);
   void collect_element_points(Build& b);
+  void collect_shell_points(Build& b);
   void collect_node_points(Build& b, const std::vector<double>& node_mass);
   void make_bodies(Build& b);
   int body_by_id(const Build& b, int64_t id) const;
