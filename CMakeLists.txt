@@ -38,6 +38,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(meshoptimizer REQUIRED)
+# SuiteSparse's CHOLMOD: the sparse Cholesky factorizations of the implicit statics
+# (src/implicit). Debian's libsuitesparse-dev installs no CMake package: header and libraries.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 
 # Release: optimise, keep IEEE semantics (no -ffast-math) so results are reproducible.
 set(NECKDYN_WARNINGS -Wall -Wextra -Wno-unused-parameter)
@@ -60,7 +65,7 @@ function(neckdyn_area name)
   target_compile_definitions(neckdyn_${name} PUBLIC NECKDYN_VERSION="${PROJECT_VERSION}")
 endfunction()
 
-set(NECKDYN_AREAS model deck materials rigid elements loads solver output analysis neck geometry)
+set(NECKDYN_AREAS model deck materials rigid elements loads solver implicit output analysis neck geometry)
 foreach(area ${NECKDYN_AREAS})
   include(src/${area}/sources.cmake)
 endforeach()

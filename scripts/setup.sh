@@ -23,6 +23,7 @@ PACKAGES=(
   libassimp-dev     # geometry: surface import (STL, OBJ, PLY, OFF, glTF) and run export (GLB, PLY)
   libcgal-dev       # geometry: AABB trees (inside tests, distances, ray casts) of the muscle mesher
   libmeshoptimizer-dev  # geometry: decimation of bone surfaces to rigid shells
+  libsuitesparse-dev    # implicit: CHOLMOD sparse Cholesky of the static preload solve
 )
 
 missing=()

@@ -9,4 +9,5 @@ neckdyn_test(test_verification LABEL verification SOURCES
   verification/test_determinism.cpp
   verification/test_discrete_rigid.cpp
   verification/test_joint.cpp
-  verification/test_end_plates.cpp)
+  verification/test_end_plates.cpp
+  verification/test_preload.cpp)

@@ -44,4 +44,7 @@ void add_discrete_rigid_keywords(Registry& reg);
 // *DEFINE_COORDINATE_NODES, *DEFINE_COORDINATE_SYSTEM (keywords_joint.cpp).
 void add_joint_keywords(Registry& reg);
 
+// *CONTROL_DYNAMIC_RELAXATION: the preload phase (keywords_implicit.cpp).
+void add_implicit_keywords(Registry& reg);
+
 }  // namespace neckdyn::deck

@@ -582,6 +582,7 @@ void read_define_curve(CardReader& r, DeckState& s, bool titled) {
   curve.sfo = c.real("SFO") == 0.0 ? 1.0 : c.real("SFO");
   curve.offa = c.real("OFFA");
   curve.offo = c.real("OFFO");
+  curve.sidr = static_cast<int>(c.integer("SIDR"));
   curve.loc = loc_of(c);
   const int64_t dattyp = c.integer("DATTYP");
   if (dattyp != 0 && dattyp != 1) {
@@ -901,6 +902,7 @@ Registry build_registry() {
   reg["*DATABASE_HISTORY_DISCRETE"] = read_history_discretes;
   add_discrete_rigid_keywords(reg);
   add_joint_keywords(reg);
+  add_implicit_keywords(reg);
   return reg;
 }
 

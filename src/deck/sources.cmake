@@ -10,5 +10,6 @@ neckdyn_area(deck
     src/deck/registry.cpp
     src/deck/keywords_rigid.cpp
     src/deck/keywords_joint.cpp
+    src/deck/keywords_implicit.cpp
     src/deck/resolve.cpp
   DEPENDS model)

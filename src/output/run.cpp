@@ -23,6 +23,7 @@
 #include "neckdyn/analysis/score.hpp"
 
 #include "neckdyn/deck/reader.hpp"
+#include "neckdyn/implicit/preload.hpp"
 #include "neckdyn/output/file.hpp"
 #include "neckdyn/output/writers.hpp"
 #include "neckdyn/solver/simulation.hpp"
@@ -265,6 +266,29 @@ int run_deck_command(const RunConfig& cfg) {
   try {
     open_folder();
     rec.write(dir);
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
+    return 2;
+  }
+  // The preload phase (*CONTROL_DYNAMIC_RELAXATION): the transient starts from its state.
+  try {
+    PreloadOptions po;
+    po.quiet = cfg.quiet;
+    po.csv = dir + "/preload.csv";
+    run_preload(*sim, po);
+  } catch (const SolverError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    rec.status = "error";
+    rec.message = e.what();
+    try {
+      rec.write(dir);
+    } catch (const OutputError& oe) {
+      std::fprintf(stderr, "error: %s\n", oe.what());
+    }
+    std::fprintf(stderr, "%s\n", kError);
+    return 3;
+  }
+  try {
     out = std::make_unique<RunOutputs>(dir, *sim, cfg.d3plot);
   } catch (const OutputError& e) {
     std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);

@@ -1,5 +1,6 @@
 #include "rigid_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -454,6 +455,46 @@ double RigidSet::kinetic_energy() const {
   for (int b = 0; b < size(); ++b)
     e += rigid::translational_energy(bodies_[b], states_[b]) + rigid::rotational_energy(bodies_[b], states_[b]);
   return e;
+}
+
+void RigidSet::scale_velocities(double factor, double* x, double* v) {
+  for (rigid::RigidState& st : states_) {
+    st.v *= factor;
+    st.L *= factor;
+    st.w *= factor;
+  }
+  if (factor == 0.0) std::fill(base_.begin(), base_.end(), std::numeric_limits<double>::quiet_NaN());
+  place(x, v);
+}
+
+std::array<bool, 6> RigidSet::held_dofs(int b) const {
+  std::array<bool, 6> held = constrained_[b];
+  if (!prescribed_[b].empty()) held.fill(true);  // a driven body: every dof follows its motion
+  return held;
+}
+
+void RigidSet::wrench(int b, const double* f, const double* x, const double g[3],
+                      const std::vector<Vector3d>* moments, Vector3d& F, Vector3d& M) const {
+  const rigid::RigidBody& rb = bodies_[b];
+  const rigid::RigidState& s = states_[b];
+  F = -rb.m * Vector3d(g[0], g[1], g[2]);
+  M = Vector3d::Zero();
+  for (int32_t n : nodes_[b]) {
+    const Vector3d fn(f[3 * n], f[3 * n + 1], f[3 * n + 2]);
+    F += fn;
+    M += (Vector3d(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - s.x).cross(fn);
+  }
+  if (moments) M += (*moments)[b];
+}
+
+void RigidSet::set_pose(int b, const Vector3d& centre, const Eigen::Matrix3d& R, double* x, double* v) {
+  rigid::RigidState& s = states_[b];
+  s.x = centre;
+  s.R = R;
+  s.v.setZero();
+  s.L.setZero();
+  s.w.setZero();
+  place_body(b, x, v);
 }
 
 }  // namespace neckdyn

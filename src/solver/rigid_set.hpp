@@ -72,6 +72,20 @@ class RigidSet {
   // Places the bodies' nodes at their current state (positions and velocities).
   void place(double* x, double* v) const;
 
+  // The preload phase: velocities times `factor` (0: at rest; prescribed displacements are then
+  // measured from the current state), the nodes placed at the new velocities.
+  void scale_velocities(double factor, double* x, double* v);
+
+  // Static solves (src/solver/static_problem.cpp): the dofs of body b held by *MAT_RIGID CMO or
+  // a prescribed motion (in order x, y, z, rx, ry, rz); the resultant force and moment about the
+  // centre of the forces f on its nodes, its weight -m g and the joint moments; its nodes; a new
+  // pose (centre, rotation R of the principal axes), its nodes placed there at rest.
+  std::array<bool, 6> held_dofs(int b) const;
+  void wrench(int b, const double* f, const double* x, const double g[3], const std::vector<Eigen::Vector3d>* moments,
+              Eigen::Vector3d& F, Eigen::Vector3d& M) const;
+  const std::vector<int32_t>& nodes(int b) const { return nodes_[b]; }
+  void set_pose(int b, const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, double* x, double* v);
+
   // Kinetic energy of all bodies (half-step velocities).
   double kinetic_energy() const;
 

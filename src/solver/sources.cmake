@@ -1,1 +1,1 @@
-neckdyn_area(solver SOURCES src/solver/simulation.cpp src/solver/setup.cpp src/solver/stages.cpp src/solver/force_providers.cpp src/solver/discrete_set.cpp src/solver/rigid_set.cpp src/solver/joint_set.cpp DEPENDS model deck materials rigid elements loads)
+neckdyn_area(solver SOURCES src/solver/simulation.cpp src/solver/setup.cpp src/solver/stages.cpp src/solver/phase.cpp src/solver/static_problem.cpp src/solver/force_providers.cpp src/solver/discrete_set.cpp src/solver/rigid_set.cpp src/solver/joint_set.cpp DEPENDS model deck materials rigid elements loads)

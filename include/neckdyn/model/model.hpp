@@ -12,6 +12,8 @@
 #include <variant>
 #include <vector>
 
+#include "neckdyn/model/preload.hpp"
+
 namespace neckdyn {
 
 // Where something was said in the deck: used in error messages after parsing.
@@ -28,6 +30,7 @@ struct Curve {
   int64_t id = 0;
   std::string title;
   double sfa = 1.0, sfo = 1.0, offa = 0.0, offo = 0.0;
+  int sidr = 0;  // 0 transient only, 1 preload phase only, 2 both (load curves; docs/keywords.md)
   std::vector<double> a, o;  // abscissae (strictly increasing) and ordinates, as given
   SourceLoc loc;
   double eval(double t) const;           // implemented in src/model/curve.cpp
@@ -420,6 +423,8 @@ struct Model {
 
   ControlTermination termination;
   ControlTimestep timestep;
+  ControlDynamicRelaxation dynamic_relaxation;  // the preload phase (src/implicit)
+  ControlImplicit implicit;                     // its implicit static solve
   Hourglass hourglass_default;  // from *CONTROL_HOURGLASS (IHQ, QH)
   BulkViscosity bulk_viscosity;
   OutputRequests outputs;

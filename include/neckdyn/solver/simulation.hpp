@@ -123,7 +123,24 @@ class Simulation {
   };
   std::vector<PartResult> part_results() const;
 
+  // The preload phase (src/implicit; docs/theory.md, "Dynamic relaxation"), src/solver/phase.cpp.
+  // The curves of the phase that follows: the points and factors of every curve replaced by
+  // those of `curves` (the model's curves, same count and order; load curves zeroed where
+  // SIDR says they do not act).
+  void set_curves(const std::vector<Curve>& curves);
+  void set_time_step_factor(double tssfac);  // TSSFAC of the following steps
+  // Velocities v^n+1/2 of the free dofs and of the rigid bodies times `factor` (DRFCTR).
+  void damp_velocities(double factor);
+  // Kinetic energy of the half-step velocities v^n-1/2 (deformable nodes and rigid bodies): the
+  // convergence measure of dynamic relaxation.
+  double half_step_kinetic_energy() const;
+  // The transient starts from the current state: time and cycle 0, every velocity and the
+  // external work zero, prescribed displacements measured from here; stresses, material
+  // history and positions kept; then the force pass at t = 0 with the current curves.
+  void restart_at_rest();
+
  private:
+  friend class StaticProblem;  // src/solver/static_problem.cpp: the state as a static problem
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,323 @@
+// The preload phase (*CONTROL_DYNAMIC_RELAXATION IDRFLG = 1, docs/theory.md "Dynamic relaxation"):
+//   a. a hexa cantilever under its own weight: the relaxed tip deflection against Timoshenko beam
+//      theory, the equilibrium residual of the relaxed state, and the transient from that state
+//      staying at rest under the same load;
+//   b. a rigid body hanging on three springs under gravity: the relaxed centre and rotation
+//      against the exact (geometrically nonlinear) equilibrium, solved here by Newton's method on
+//      the three in-plane equations;
+//   c. SIDR: which load curves act in which phase; the deck errors of the keyword; a phase that
+//      does not converge stops with SolverError.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "neckdyn/deck/reader.hpp"
+#include "neckdyn/implicit/preload.hpp"
+#include "reference.hpp"
+
+namespace {
+
+using namespace ver;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+struct PDeck : Deck {
+  void curve_sidr(int lcid, int sidr, const std::vector<double>& a, const std::vector<double>& o) {
+    s << "*DEFINE_CURVE\n" << lcid << ", " << sidr << ", 1.0, 1.0, 0.0, 0.0\n";
+    for (size_t q = 0; q < a.size(); ++q) s << num(a[q]) << ", " << num(o[q]) << "\n";
+  }
+  void relaxation(int nrcyck, double drtol, double drfctr, double drterm = 0.0, int idrflg = 1) {
+    s << "*CONTROL_DYNAMIC_RELAXATION\n"
+      << nrcyck << ", " << num(drtol) << ", " << num(drfctr) << ", " << num(drterm) << ", 0.0, 0, 0.0, " << idrflg
+      << "\n";
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// a. Cantilever L/h = 10 (L = 100 mm, h = 10 mm, width 10 mm), 40 x 1 x 4 ELFORM 2 hexas of
+// *MAT_ELASTIC (neo-Hooke, E = 1 MPa, nu = 0: no clamp or anticlastic Poisson effects beside
+// beam theory), under g = 0.3 m/s^2 (tip deflection 0.45 % of L: linear). Reference: Timoshenko,
+//   delta = q L^4 / (8 E I) + q L^2 / (2 kappa G A),  q = rho g A, kappa = 5/6.
+// Mesh: 20 x 1 x 2 gives 0.9635 of it, 40 x 1 x 4 0.9897; second-order extrapolation of the two,
+// 0.998: the finer mesh is within 1.1 % of beam theory and its discretisation error explains it.
+// The root face is held in x and z, one root node in y (the clamp of beam theory, free to
+// contract across). DRFCTR is chosen for critical damping of the first bending mode: the
+// velocity factor f per step is a damping c/m = (1 - f)/dt, critical at 2 omega_1.
+struct CantileverSetup {
+  double nu = 0.0;
+  MatRef mat = elastic(1.0e6, nu, 1000.0);
+  double L = 0.1, h = 0.01, b = 0.01, g = 0.3;
+  int nx = 40, nz = 4;
+  Mesh m = block(nx, 1, nz, L, b, h, [](int, int, int) { return std::make_pair(1, false); });
+  double E() const { return 2.0 * mat.G0() * (1.0 + nu); }
+  double omega1() const {
+    const double A = b * h, I = b * h * h * h / 12.0;
+    return 1.875104 * 1.875104 * std::sqrt(E() * I / (mat.rho * A * L * L * L * L));
+  }
+  double timoshenko() const {
+    const double A = b * h, I = b * h * h * h / 12.0, G = mat.G0(), kappa = 5.0 / 6.0, q = mat.rho * g * A;
+    return q * L * L * L * L / (8 * E() * I) + q * L * L / (2 * kappa * G * A);
+  }
+  // relax < 0: no *CONTROL_DYNAMIC_RELAXATION card.
+  std::string deck(const std::string& name, double drfctr, double endtim) const {
+    PDeck d;
+    d.nodes(m);
+    d.elements(m);
+    d.part(1, 1, 1);
+    d.section(1, 2);
+    d.mat_elastic(1, mat.rho, E(), nu);
+    d.termination(endtim);
+    d.curve_sidr(1, 2, {0.0, 100.0}, {1.0, 1.0});
+    d.body_z(1, g);
+    d.node_set(1, m.nodes_where([](int i, int, int) { return i == 0; }));
+    d.spc_set(1, true, false, true);
+    d.spc_node(m.nid(0, 0, 0), false, true, false);
+    if (drfctr > 0) d.relaxation(100, 1e-10, drfctr);
+    return d.write(name);
+  }
+  double tip(const SimRun& r) const {
+    const auto tips = m.nodes_where([&](int i, int, int) { return i == nx; });
+    double w = 0;
+    for (int64_t id : tips) w -= r.x(id)(2) - m.X[id - 1][2];
+    return w / tips.size();
+  }
+};
+
+TEST(Preload, CantileverDynamicRelaxationMatchesBeamTheory) {
+  const CantileverSetup c;
+  double dt = 0;
+  {
+    SimRun probe(c.deck("preload_cantilever_probe", -1.0, 1.0));
+    dt = probe.sim->initial_dt();
+  }
+  const double drfctr = 1.0 - 2.0 * c.omega1() * dt;
+  const double T1 = 2 * M_PI / c.omega1();
+  SimRun r(c.deck("preload_cantilever", drfctr, 0.5 * T1));
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  const neckdyn::PreloadResult res = neckdyn::run_preload(*r.sim, po);
+  ASSERT_TRUE(res.ran);
+  ASSERT_TRUE(res.converged);
+  EXPECT_EQ(r.sim->time(), 0.0);
+  EXPECT_EQ(r.sim->cycle(), 0);
+  const double d_dr = c.tip(r), d_ref = c.timoshenko();
+  // Equilibrium residual of the relaxed state: |m a| over the free dofs against the weight.
+  const auto& a = r.sim->a();
+  const auto& ms = r.sim->mass();
+  double res2 = 0, w2 = 0;
+  for (size_t i = 0; i < ms.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      res2 += ms[i] * a[3 * i + d] * ms[i] * a[3 * i + d];
+      if (d == 2) w2 += ms[i] * c.g * ms[i] * c.g;
+    }
+  const double residual = std::sqrt(res2 / w2);
+  std::printf("[preload cantilever] DR: %lld cycles (DRFCTR %.6f), tip %.6e, Timoshenko %.6e, ratio %.5f, "
+              "residual / weight %.3e\n",
+              static_cast<long long>(res.cycles), drfctr, d_dr, d_ref, d_dr / d_ref, residual);
+  EXPECT_NEAR(d_dr, d_ref, 0.02 * d_ref);
+  EXPECT_LT(residual, 1e-5);
+  // The transient from the relaxed state under the same (SIDR = 2) load stays at rest.
+  double worst = 0;
+  while (!r.sim->finished()) {
+    r.sim->step();
+    worst = std::max(worst, std::fabs(c.tip(r) - d_dr));
+  }
+  std::printf("[preload cantilever] transient over T1/2: max |tip - relaxed tip| = %.3e (%.2e of the tip)\n", worst,
+              worst / d_dr);
+  EXPECT_LT(worst, 1e-4 * d_dr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// b. A rigid body (m = 2 kg, Iyy = 0.03 kg m^2, centre at the origin) hangs from two vertical
+// springs attached at x = -a and x = +b (k1, k2, from fixed points L above) and is held
+// sideways by a horizontal spring k3 at its centre (fixed point at x = -c). Everything lies in
+// the x-z plane: the equilibrium is a translation (ux, uz) and a rotation theta about y.
+struct RigidSprings {
+  double m = 2.0, a = 0.2, b = 0.3, L = 0.4, c = 0.3, g = 9.81;
+  double k1 = 2000.0, k2 = 3000.0, k3 = 1500.0;
+  Matrix3d I = Vector3d(0.02, 0.03, 0.04).asDiagonal();
+
+  // Forces and moment (Fx, Fz, My) on the body at (ux, uz, theta), exact geometry.
+  Vector3d residual(const Vector3d& q) const {
+    const Matrix3d R = Eigen::AngleAxisd(q[2], Vector3d::UnitY()).toRotationMatrix();
+    const Vector3d u(q[0], 0, q[1]);
+    const Vector3d r_att[3] = {{-a, 0, 0}, {b, 0, 0}, {0, 0, 0}};
+    const Vector3d fixed[3] = {{-a, 0, L}, {b, 0, L}, {-c, 0, 0}};
+    const double k[3] = {k1, k2, k3};
+    Vector3d F(0, 0, -m * g), M(0, 0, 0);
+    for (int s = 0; s < 3; ++s) {
+      const Vector3d rr = R * r_att[s], xn = u + rr, d = xn - fixed[s];
+      const double l0 = (r_att[s] - fixed[s]).norm();
+      const Vector3d f = -k[s] * (d.norm() - l0) * d / d.norm();
+      F += f;
+      M += rr.cross(f);
+    }
+    return {F[0], F[2], M[1]};
+  }
+  Vector3d equilibrium() const {
+    Vector3d q = Vector3d::Zero();
+    for (int it = 0; it < 50; ++it) {
+      const Vector3d r = residual(q);
+      Matrix3d J;
+      for (int j = 0; j < 3; ++j) {
+        Vector3d dq = Vector3d::Zero();
+        dq[j] = 1e-7;
+        J.col(j) = (residual(q + dq) - residual(q - dq)) / 2e-7;
+      }
+      q -= J.lu().solve(r);
+      if (residual(q).norm() < 1e-12 * m * g) break;
+    }
+    return q;
+  }
+  std::string deck(const std::string& name, double drfctr, int nrcyck = 100, double drtol = 1e-16) const {
+    PDeck d;
+    auto node = [&](int64_t id, double x, double y, double z, int tc) {
+      d.line("*NODE");
+      d.line(std::to_string(id) + ", " + num(x) + ", " + num(y) + ", " + num(z) + ", " + std::to_string(tc) + ", 0");
+    };
+    node(1, -a, 0, L, 7);
+    node(2, b, 0, L, 7);
+    node(3, -c, 0, 0, 7);
+    node(4, -a, 0, 0, 0);
+    node(5, b, 0, 0, 0);
+    node(6, 0, 0, 0, 0);
+    d.line("*SECTION_SOLID\n1, 1");
+    d.line("*MAT_RIGID\n1, 1000.0, 1.0e9, 0.3\n0, 0, 0");
+    d.line("*PART_INERTIA\nrigid body\n1, 1, 1");
+    d.line("0.0, 0.0, 0.0, " + num(m) + ", 0, 0");
+    d.line(num(I(0, 0)) + ", 0.0, 0.0, " + num(I(1, 1)) + ", 0.0, " + num(I(2, 2)));
+    d.line("0.0, 0.0, 0.0, 0.0, 0.0, 0.0");
+    d.line("*CONSTRAINED_EXTRA_NODES_NODE\n1, 4, 0\n1, 5, 0\n1, 6, 0");
+    d.line("*SECTION_DISCRETE\n2, 0\n0.0, 0.0");
+    const double k[3] = {k1, k2, k3};
+    for (int s = 0; s < 3; ++s) {
+      d.line("*MAT_SPRING_ELASTIC\n" + std::to_string(2 + s) + ", " + num(k[s]));
+      d.part(2 + s, 2, 2 + s);
+    }
+    d.line("*ELEMENT_DISCRETE\n1, 2, 1, 4\n2, 3, 2, 5\n3, 4, 3, 6");
+    d.curve_sidr(9, 2, {0.0, 100.0}, {1.0, 1.0});
+    d.body_z(9, g);
+    d.timestep(0.1);
+    d.termination(0.05);
+    if (drfctr > 0) d.relaxation(nrcyck, drtol, drfctr);
+    return d.write(name);
+  }
+};
+
+TEST(Preload, RigidBodyOnSpringsClosedFormEquilibrium) {
+  const RigidSprings rs;
+  const Vector3d q = rs.equilibrium();
+  double dt = 0;
+  {
+    SimRun probe(rs.deck("preload_rigid_probe", -1.0));
+    dt = probe.sim->initial_dt();
+  }
+  // Critical damping of the slowest mode (sideways, omega^2 <= k3 / m at most).
+  const double omega_min = std::sqrt(rs.k3 / rs.m);
+  const double drfctr = 1.0 - 2.0 * omega_min * dt;
+  ASSERT_GT(drfctr, 0.5);
+  SimRun r(rs.deck("preload_rigid", drfctr));
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  const neckdyn::PreloadResult res = neckdyn::run_preload(*r.sim, po);
+  ASSERT_TRUE(res.converged);
+  const auto body = r.sim->rigid_body_result(0);
+  const double theta = std::atan2(body.R[2], body.R[0]);  // R = R_y(theta): R02 = sin, R00 = cos
+  std::printf("[preload rigid on springs] %lld cycles (dt %.3e, DRFCTR %.5f); centre (%.9e, %.9e), reference (%.9e, %.9e); theta %.9e, "
+              "reference %.9e\n",
+              static_cast<long long>(res.cycles), dt, drfctr, body.x[0], body.x[2], q[0], q[1], theta, q[2]);
+  const double scale = std::fabs(q[1]);
+  EXPECT_NEAR(body.x[0], q[0], 1e-6 * scale);
+  EXPECT_NEAR(body.x[2], q[1], 1e-6 * scale);
+  EXPECT_NEAR(theta, q[2], 1e-6 * std::fabs(q[2]));
+  EXPECT_NEAR(body.x[1], 0.0, 1e-12);
+  EXPECT_GT(std::fabs(q[2]), 1e-3);  // the case does rotate
+}
+
+// A phase that cannot converge in the cycles allowed (DRTOL 0 is never reached by a moving
+// body) stops with SolverError naming the keyword.
+TEST(Preload, NoConvergenceStops) {
+  const RigidSprings rs;
+  SimRun r(rs.deck("preload_rigid_noconv", 0.9999, 10, 0.0));
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  po.max_cycles = 200;
+  try {
+    neckdyn::run_preload(*r.sim, po);
+    FAIL() << "no SolverError";
+  } catch (const neckdyn::SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("*CONTROL_DYNAMIC_RELAXATION: not converged within 200 cycles"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// c. SIDR: load curves with SIDR 0 act only in the transient, 1 only in the preload phase, 2 in
+// both; a curve that is not a load curve acts in both whatever its SIDR.
+TEST(Preload, SidrSelectsThePhaseOfLoadCurves) {
+  PDeck d;
+  d.line("*NODE\n1, 0.0, 0.0, 0.0, 0, 0\n2, 1.0, 0.0, 0.0, 0, 0");
+  d.line("*ELEMENT_MASS\n1, 1, 1.0\n2, 2, 1.0");
+  d.curve_sidr(1, 0, {0.0, 1.0}, {2.0, 2.0});
+  d.curve_sidr(2, 1, {0.0, 1.0}, {3.0, 3.0});
+  d.curve_sidr(3, 2, {0.0, 1.0}, {4.0, 4.0});
+  d.curve_sidr(4, 1, {0.0, 1.0}, {5.0, 5.0});  // no load refers to it
+  d.line("*LOAD_BODY_X\n1, 1.0\n*LOAD_BODY_Y\n2, 1.0\n*LOAD_BODY_Z\n3, 1.0");
+  d.termination(1.0);
+  d.line("*CONTROL_TIMESTEP\n1.0e-3, 0.9");
+  const neckdyn::Model m = neckdyn::read_deck(d.write("preload_sidr"));
+  ASSERT_EQ(m.curves.size(), 4u);
+  EXPECT_EQ(m.curves[1].sidr, 1);
+  EXPECT_TRUE(neckdyn::preload_requested(m));  // a load curve with SIDR = 1 and no card
+  const auto pre = neckdyn::phase_curves(m, true), tr = neckdyn::phase_curves(m, false);
+  const double expect_pre[4] = {0.0, 3.0, 4.0, 5.0}, expect_tr[4] = {2.0, 0.0, 4.0, 5.0};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(pre[i].eval(0.5), expect_pre[i]) << "curve " << i + 1;
+    EXPECT_EQ(tr[i].eval(0.5), expect_tr[i]) << "curve " << i + 1;
+  }
+}
+
+TEST(Preload, NoCardAndSidrZeroRunsNoPhase) {
+  const CantileverSetup c;
+  PDeck d;
+  d.nodes(c.m);
+  d.elements(c.m);
+  d.part(1, 1, 1);
+  d.section(1, 2);
+  d.mat_elastic(1, c.mat.rho, c.E(), 0.3);
+  d.termination(1.0);
+  d.curve(1, {0.0, 100.0}, {1.0, 1.0});
+  d.body_z(1, c.g);
+  const neckdyn::Model m = neckdyn::read_deck(d.write("preload_none"));
+  EXPECT_FALSE(neckdyn::preload_requested(m));
+}
+
+// The keyword's checks: unsupported IDRFLG and IRELAL are named with their field.
+void expect_deck_error(const std::string& card, const std::string& field, const std::string& text) {
+  PDeck d;
+  d.line("*NODE\n1, 0.0, 0.0, 0.0, 0, 0");
+  d.line("*ELEMENT_MASS\n1, 1, 1.0");
+  d.termination(1.0);
+  d.line("*CONTROL_DYNAMIC_RELAXATION\n" + card);
+  try {
+    neckdyn::read_deck(d.write("preload_bad"));
+    FAIL() << "no DeckError for " << card;
+  } catch (const neckdyn::DeckError& e) {
+    ASSERT_FALSE(e.diagnostics().empty());
+    const std::string msg = e.diagnostics()[0].format();
+    EXPECT_NE(msg.find("*CONTROL_DYNAMIC_RELAXATION"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(field), std::string::npos) << msg;
+    EXPECT_NE(msg.find(text), std::string::npos) << msg;
+  }
+}
+
+TEST(Preload, KeywordErrors) {
+  expect_deck_error("250, 0.001, 0.995, 0.0, 0.0, 0, 0.04, 2", "IDRFLG", "IDRFLG 2 is not supported");
+  expect_deck_error("250, 0.001, 0.995, 0.0, 0.0, 1, 0.04, 1", "IRELAL", "automatic control");
+  expect_deck_error("250, 0.001, 1.5, 0.0, 0.0, 0, 0.04, 1", "DRFCTR", "");
+  expect_deck_error("250, 0.001, 0.995, 0.0, 0.0, 0, 0.04, 1\n3", "DRPSET", "part set");
+}
+
+}  // namespace
