@@ -7,13 +7,25 @@
 //      the three in-plane equations;
 //   c. SIDR: which load curves act in which phase; the deck errors of the keyword; a phase that
 //      does not converge stops with SolverError.
+// Implicit statics (IDRFLG = 5, docs/theory.md "Implicit statics"):
+//   d. the cantilever: beam theory, and the equilibrium of dynamic relaxation within 1e-5;
+//   e. an Ogden block (with Prony terms, relaxed in statics) under an end load ramped over
+//      pseudo-time with automatic steps: the closed-form stretch within 1e-8; Newton's residual
+//      ratios near the solution (quadratic convergence);
+//   f. the rigid body on springs: the exact equilibrium;
+//   g. a singular tangent names the dof; no convergence within ILIMIT x MAXREF: SolverError, and
+//      from the command line exit 3 with the history in preload.csv.
 #include <gtest/gtest.h>
+
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include "neckdyn/deck/reader.hpp"
 #include "neckdyn/implicit/preload.hpp"
+#include "neckdyn/implicit/static_solve.hpp"
 #include "reference.hpp"
 
 namespace {
@@ -26,6 +38,13 @@ struct PDeck : Deck {
   void curve_sidr(int lcid, int sidr, const std::vector<double>& a, const std::vector<double>& o) {
     s << "*DEFINE_CURVE\n" << lcid << ", " << sidr << ", 1.0, 1.0, 0.0, 0.0\n";
     for (size_t q = 0; q < a.size(); ++q) s << num(a[q]) << ", " << num(o[q]) << "\n";
+  }
+  // *CONTROL_IMPLICIT_SOLUTION card 1 and *CONTROL_IMPLICIT_GENERAL/AUTO.
+  void implicit(double dt0, int iauto, int ilimit, int maxref, double dctol, double ectol, double abstol) {
+    s << "*CONTROL_IMPLICIT_GENERAL\n0, " << num(dt0) << "\n";
+    s << "*CONTROL_IMPLICIT_SOLUTION\n12, " << ilimit << ", " << maxref << ", " << num(dctol) << ", " << num(ectol)
+      << ", 0.0, 0.9, " << num(abstol) << "\n";
+    s << "*CONTROL_IMPLICIT_AUTO\n" << iauto << ", 11, 5\n";
   }
   void relaxation(int nrcyck, double drtol, double drfctr, double drterm = 0.0, int idrflg = 1) {
     s << "*CONTROL_DYNAMIC_RELAXATION\n"
@@ -60,7 +79,8 @@ struct CantileverSetup {
     return q * L * L * L * L / (8 * E() * I) + q * L * L / (2 * kappa * G * A);
   }
   // relax < 0: no *CONTROL_DYNAMIC_RELAXATION card.
-  std::string deck(const std::string& name, double drfctr, double endtim) const {
+  std::string deck(const std::string& name, double drfctr, double endtim, bool implicit = false,
+                   const std::string& extra = "") const {
     PDeck d;
     d.nodes(m);
     d.elements(m);
@@ -73,7 +93,12 @@ struct CantileverSetup {
     d.node_set(1, m.nodes_where([](int i, int, int) { return i == 0; }));
     d.spc_set(1, true, false, true);
     d.spc_node(m.nid(0, 0, 0), false, true, false);
-    if (drfctr > 0) d.relaxation(100, 1e-10, drfctr);
+    if (drfctr > 0) d.relaxation(100, 1e-12, drfctr);
+    if (implicit) {
+      d.relaxation(0, 0.0, 0.0, 0.0, 5);
+      d.implicit(0.0, 0, 11, 15, 1e-10, 1e-16, 1e-14);
+    }
+    d.line(extra);
     return d.write(name);
   }
   double tip(const SimRun& r) const {
@@ -170,7 +195,8 @@ struct RigidSprings {
     }
     return q;
   }
-  std::string deck(const std::string& name, double drfctr, int nrcyck = 100, double drtol = 1e-16) const {
+  std::string deck(const std::string& name, double drfctr, int nrcyck = 100, double drtol = 1e-16,
+                   bool implicit = false, bool springs = true) const {
     PDeck d;
     auto node = [&](int64_t id, double x, double y, double z, int tc) {
       d.line("*NODE");
@@ -183,7 +209,10 @@ struct RigidSprings {
     node(5, b, 0, 0, 0);
     node(6, 0, 0, 0, 0);
     d.line("*SECTION_SOLID\n1, 1");
-    d.line("*MAT_RIGID\n1, 1000.0, 1.0e9, 0.3\n0, 0, 0");
+    // Implicit: the dofs out of the plane (y, rotations about x and z) have no stiffness while
+    // the springs are unstretched (a singular tangent), so *MAT_RIGID CMO = 1 holds them
+    // (CON1 = 2: y; CON2 = 6: z and x). Nothing loads them: the equilibrium is the same.
+    d.line(std::string("*MAT_RIGID\n1, 1000.0, 1.0e9, 0.3\n") + (implicit ? "1, 2, 6" : "0, 0, 0"));
     d.line("*PART_INERTIA\nrigid body\n1, 1, 1");
     d.line("0.0, 0.0, 0.0, " + num(m) + ", 0, 0");
     d.line(num(I(0, 0)) + ", 0.0, 0.0, " + num(I(1, 1)) + ", 0.0, " + num(I(2, 2)));
@@ -195,12 +224,17 @@ struct RigidSprings {
       d.line("*MAT_SPRING_ELASTIC\n" + std::to_string(2 + s) + ", " + num(k[s]));
       d.part(2 + s, 2, 2 + s);
     }
-    d.line("*ELEMENT_DISCRETE\n1, 2, 1, 4\n2, 3, 2, 5\n3, 4, 3, 6");
+    if (springs) d.line("*ELEMENT_DISCRETE\n1, 2, 1, 4\n2, 3, 2, 5\n3, 4, 3, 6");
     d.curve_sidr(9, 2, {0.0, 100.0}, {1.0, 1.0});
     d.body_z(9, g);
-    d.timestep(0.1);
+    if (springs) d.timestep(0.1);
+    else d.line("*CONTROL_TIMESTEP\n1.0e-3, 0.1");
     d.termination(0.05);
     if (drfctr > 0) d.relaxation(nrcyck, drtol, drfctr);
+    if (implicit) {
+      d.relaxation(0, 0.0, 0.0, 0.0, 5);
+      d.implicit(0.0, 0, 11, 15, 1e-12, 1e-20, 1e-12);
+    }
     return d.write(name);
   }
 };
@@ -318,6 +352,194 @@ TEST(Preload, KeywordErrors) {
   expect_deck_error("250, 0.001, 0.995, 0.0, 0.0, 1, 0.04, 1", "IRELAL", "automatic control");
   expect_deck_error("250, 0.001, 1.5, 0.0, 0.0, 0, 0.04, 1", "DRFCTR", "");
   expect_deck_error("250, 0.001, 0.995, 0.0, 0.0, 0, 0.04, 1\n3", "DRPSET", "part set");
+}
+
+// ---------------------------------------------------------------------------------------------
+// d. The cantilever of a. by implicit statics (one load step: the load is constant, SIDR = 2),
+// against beam theory and against the dynamic-relaxation equilibrium (DRTOL 1e-12).
+TEST(Preload, CantileverImplicitMatchesBeamTheoryAndDynamicRelaxation) {
+  const CantileverSetup c;
+  double dt = 0;
+  {
+    SimRun probe(c.deck("preload_cantilever_probe2", -1.0, 1.0));
+    dt = probe.sim->initial_dt();
+  }
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  SimRun dr(c.deck("preload_cantilever_dr", 1.0 - 2.0 * c.omega1() * dt, 1.0));
+  ASSERT_TRUE(neckdyn::run_preload(*dr.sim, po).converged);
+  const double d_dr = c.tip(dr);
+  SimRun im(c.deck("preload_cantilever_implicit", -1.0, 1.0, true));
+  const neckdyn::PreloadResult res = neckdyn::run_preload(*im.sim, po);
+  ASSERT_TRUE(res.converged);
+  const double d_im = c.tip(im), d_ref = c.timoshenko();
+  // the largest difference of any node between the two equilibria, relative to the tip deflection
+  double worst = 0;
+  for (int64_t id = 1; id <= static_cast<int64_t>(c.m.X.size()); ++id) worst = std::max(worst, (im.x(id) - dr.x(id)).norm());
+  std::printf("[preload cantilever] implicit: %d Newton iterations, tip %.9e; DR tip %.9e; Timoshenko %.6e (ratio "
+              "%.5f); max node difference implicit - DR %.3e of the tip\n",
+              res.iterations, d_im, d_dr, d_ref, d_im / d_ref, worst / d_im);
+  EXPECT_NEAR(d_im, d_ref, 0.02 * d_ref);
+  EXPECT_LT(worst, 1e-5 * d_im);
+  EXPECT_EQ(im.sim->time(), 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// e. One ELFORM 2 hexa (10 mm cube) of the muscle Ogden law (PR 0.45) with a Prony term, held
+// on its three symmetry faces; four point masses of 1 kg on the far face carry the end load as a
+// body load in x ramped 0 -> 1 over pseudo-time 0 -> 1 (SIDR = 1). The block's own density is
+// 1e-9 of the muscle's, so its own weight is 1e-15 of the end load. Homogeneous uniaxial
+// tension: the stretch lambda solves P(lambda) A0 = F with the lateral stress zero (reference.hpp,
+// independent of src/materials); the relaxed Prony term adds nothing.
+struct OgdenBlock {
+  MatRef mat = muscle(0.45);
+  double L = 0.01, lambda = 1.5;
+  Mesh m = block(1, 1, 1, 0.01, 0.01, 0.01, [](int, int, int) { return std::make_pair(1, false); });
+  double force() const { return nominal_compressible(mat, lambda) * L * L; }
+  std::string deck(const std::string& name, double dt0, int iauto, int ilimit, int maxref) const {
+    MatRef light = mat;
+    light.rho = 1e-9 * mat.rho;
+    light.G = {5.0e4};
+    light.beta = {10.0};
+    PDeck d;
+    d.nodes(m);
+    d.elements(m);
+    d.part(1, 1, 1);
+    d.section(1, 2);
+    d.ogden(1, light);
+    d.termination(1.0e-3);
+    int64_t eid = 100;
+    for (int64_t id : m.nodes_where([](int i, int, int) { return i == 1; }))
+      d.line("*ELEMENT_MASS\n" + std::to_string(eid++) + ", " + std::to_string(id) + ", 1.0");
+    d.curve_sidr(1, 1, {0.0, 1.0}, {0.0, 1.0});
+    d.line("*LOAD_BODY_X\n1, " + num(-force() / 4.0));  // force -m a on each mass: +F/4 along x
+    d.node_set(1, m.nodes_where([](int i, int, int) { return i == 0; }));
+    d.spc_set(1, true, false, false);
+    d.node_set(2, m.nodes_where([](int, int j, int) { return j == 0; }));
+    d.spc_set(2, false, true, false);
+    d.node_set(3, m.nodes_where([](int, int, int k) { return k == 0; }));
+    d.spc_set(3, false, false, true);
+    d.relaxation(0, 0.0, 0.0, 0.0, 5);
+    d.implicit(dt0, iauto, ilimit, maxref, 1e-12, 1e-24, 1e-11);
+    return d.write(name);
+  }
+};
+
+TEST(Preload, OgdenBlockEndLoadClosedFormStretch) {
+  const OgdenBlock b;
+  SimRun r(b.deck("preload_ogden", 0.25, 1, 11, 15));
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  const neckdyn::PreloadResult res = neckdyn::run_preload(*r.sim, po);
+  ASSERT_TRUE(res.converged);
+  const double lx = r.x(b.m.nid(1, 1, 1))(0) / b.L, ly = r.x(b.m.nid(1, 1, 1))(1) / b.L;
+  const double q = lateral_stretch(b.mat, b.lambda);
+  std::printf("[preload ogden block] %d Newton iterations; stretch %.12f (closed form %.12f), lateral %.12f (%.12f)\n",
+              res.iterations, lx, b.lambda, ly, q);
+  EXPECT_NEAR(lx, b.lambda, 1e-8);
+  EXPECT_NEAR(ly, q, 1e-8);
+}
+
+// Newton near the solution: one load step to the full load, the residual after each iteration.
+// Quadratic convergence: log(r_k+1 / r_0) / log(r_k / r_0) close to 2 while the residual is
+// above the rounding floor of the force pass (1e-10 of r_0).
+TEST(Preload, NewtonConvergesQuadratically) {
+  const OgdenBlock b;
+  SimRun r(b.deck("preload_ogden_quadratic", 1.0, 0, 30, 1));
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  neckdyn::StaticSolveOptions so;
+  so.quiet = true;
+  r.sim->set_curves(neckdyn::phase_curves(r.model, true));
+  const neckdyn::StaticSolveResult res = neckdyn::solve_static(*r.sim, r.model.implicit, so);
+  ASSERT_GE(res.history.size(), 4u);
+  std::printf("[preload newton] residual ratios |r_k| / |r_0|:");
+  for (const auto& it : res.history) std::printf(" %.3e", it.residual_ratio);
+  std::printf("\n");
+  int quadratic = 0;
+  for (size_t k = 1; k + 1 < res.history.size(); ++k) {
+    const double a = res.history[k].residual_ratio, c = res.history[k + 1].residual_ratio;
+    if (a > 1e-2 || c < 1e-10) continue;  // not yet near the solution, or at the floor
+    const double order = std::log(c) / std::log(a);
+    std::printf("[preload newton] iteration %zu -> %zu: %.3e -> %.3e, order %.2f\n", k, k + 1, a, c, order);
+    EXPECT_GT(order, 1.8);
+    ++quadratic;
+  }
+  EXPECT_GE(quadratic, 1);
+  EXPECT_LT(res.history.back().residual_ratio, 1e-10);
+}
+
+// f. The rigid body of b. by implicit statics (its out-of-plane dofs held, see deck()).
+TEST(Preload, RigidBodyOnSpringsImplicit) {
+  const RigidSprings rs;
+  const Vector3d q = rs.equilibrium();
+  SimRun r(rs.deck("preload_rigid_implicit", -1.0, 100, 0.0, true));
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  const neckdyn::PreloadResult res = neckdyn::run_preload(*r.sim, po);
+  ASSERT_TRUE(res.converged);
+  const auto body = r.sim->rigid_body_result(0);
+  const double theta = std::atan2(body.R[2], body.R[0]);
+  std::printf("[preload rigid implicit] %d Newton iterations; centre (%.12e, %.12e) vs (%.12e, %.12e); theta %.12e vs "
+              "%.12e\n",
+              res.iterations, body.x[0], body.x[2], q[0], q[1], theta, q[2]);
+  EXPECT_NEAR(body.x[0], q[0], 1e-8 * std::fabs(q[1]));
+  EXPECT_NEAR(body.x[2], q[1], 1e-8 * std::fabs(q[1]));
+  EXPECT_NEAR(theta, q[2], 1e-8 * std::fabs(q[2]));
+}
+
+// g. A singular tangent names what nothing holds: a rigid body without its springs, a node with
+// mass and no element.
+TEST(Preload, SingularTangentNamesTheDof) {
+  const RigidSprings rs;
+  {
+    SimRun r(rs.deck("preload_singular_body", -1.0, 100, 0.0, true, false));
+    neckdyn::PreloadOptions po;
+    po.quiet = true;
+    try {
+      neckdyn::run_preload(*r.sim, po);
+      FAIL() << "no SolverError";
+    } catch (const neckdyn::SolverError& e) {
+      EXPECT_NE(std::string(e.what()).find("singular: rigid body 1 (rigid body) translation x has no stiffness"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  const CantileverSetup c;
+  SimRun r(c.deck("preload_singular_node", -1.0, 1.0, true, "*NODE\n9999, 1.0, 1.0, 1.0, 0, 0\n*ELEMENT_MASS\n9999, 9999, 1.0"));
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  try {
+    neckdyn::run_preload(*r.sim, po);
+    FAIL() << "no SolverError";
+  } catch (const neckdyn::SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("singular: node 9999 x has no stiffness"), std::string::npos) << e.what();
+  }
+}
+
+// No convergence within ILIMIT x MAXREF = 2 (one step to the full load needs more): from the
+// command line, exit 3, the iterations printed and in preload.csv, run.json says error.
+TEST(Preload, NoConvergenceExit3WithHistory) {
+  const OgdenBlock b;
+  const std::string deck = b.deck("preload_ogden_noconv", 1.0, 0, 2, 1);
+  const std::string dir = deck + ".out", log = deck + ".log";
+  const std::string cmd = std::string(NECKDYN_CLI) + " run " + deck + " -o " + dir + " > " + log + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  std::ifstream lf(log);
+  const std::string text((std::istreambuf_iterator<char>(lf)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("not converged within ILIMIT x MAXREF = 2 iterations"), std::string::npos) << text;
+  EXPECT_NE(text.find("preload: step   1"), std::string::npos) << text;
+  std::ifstream csv(dir + "/preload.csv");
+  ASSERT_TRUE(csv.good());
+  std::string line;
+  int rows = 0;
+  while (std::getline(csv, line)) rows += line.rfind("implicit,", 0) == 0;
+  EXPECT_EQ(rows, 3);  // iterations 0, 1, 2
+  std::ifstream rj(dir + "/run.json");
+  const std::string run((std::istreambuf_iterator<char>(rj)), std::istreambuf_iterator<char>());
+  EXPECT_NE(run.find("\"status\": \"error\""), std::string::npos) << run;
 }
 
 }  // namespace
