@@ -34,7 +34,9 @@ struct Structure {
   int n = 0;
   std::vector<int> col_ptr, row;   // full pattern
   std::vector<int> owner_of;       // [dof] owner
-  std::vector<std::vector<int>> colours;  // [colour] owners
+  std::vector<std::vector<int>> colours;       // [colour] node owners
+  std::vector<std::vector<int>> body_colours;  // [colour] one body owner each
+  std::vector<uint8_t> body_row;               // [dof] a rigid-body dof
   int passes = 0;                  // force passes per tangent
 
   explicit Structure(const StaticProblem& P) : n(P.size()) {
@@ -52,26 +54,40 @@ struct Structure {
     for (int j = 0; j < n; ++j)
       for (int w : P.owner_neighbours(owner_of[j]))
         for (int i : P.owner_dofs(w)) row.push_back(i);
-    // Greedy distance-2 colouring of the owners (owners of one colour share no neighbour).
+    // Columns of a rigid body: one colour per body (a body touches many nodes). Columns of the
+    // nodes: a greedy distance-2 colouring of the node owners through node owners only (two
+    // nodes of one colour share no node neighbour); the rows of the bodies are not read from
+    // the node passes but taken from the body columns by symmetry, K(body, node) = K(node, body).
     std::vector<int> colour(no, -1), mark;
     for (int o = 0; o < no; ++o) {
-      for (int w : P.owner_neighbours(o))
+      if (P.owner_is_body(o)) {
+        body_colours.push_back({o});
+        continue;
+      }
+      for (int w : P.owner_neighbours(o)) {
+        if (P.owner_is_body(w)) continue;
         for (int z : P.owner_neighbours(w))
           if (colour[z] >= 0) {
             if (static_cast<int>(mark.size()) <= colour[z]) mark.resize(colour[z] + 1, -1);
             mark[colour[z]] = o;
           }
+      }
       int c = 0;
       while (c < static_cast<int>(mark.size()) && mark[c] == o) ++c;
       colour[o] = c;
       if (static_cast<int>(colours.size()) <= c) colours.resize(c + 1);
       colours[c].push_back(o);
     }
-    for (const auto& group : colours) {
-      size_t most = 0;
-      for (int o : group) most = std::max(most, P.owner_dofs(o).size());
-      passes += static_cast<int>(most);
-    }
+    body_row.assign(n, 0);
+    for (int o = 0; o < no; ++o)
+      if (P.owner_is_body(o))
+        for (int j : P.owner_dofs(o)) body_row[j] = 1;
+    for (const auto* list : {&colours, &body_colours})
+      for (const auto& group : *list) {
+        size_t most = 0;
+        for (int o : group) most = std::max(most, P.owner_dofs(o).size());
+        passes += static_cast<int>(most);
+      }
   }
   int find(int i, int j) const {  // position of (i, j) in the pattern, -1 if absent
     const auto b = row.begin() + col_ptr[j], e = row.begin() + col_ptr[j + 1];
@@ -225,27 +241,38 @@ struct Solver {
     ++res.force_passes;
   }
 
-  // K = dr/du at u by forward differences, one force pass per colour and component.
+  // K = dr/du at u by forward differences, one force pass per colour and component (the rows
+  // of the bodies in node columns from the body columns: see Structure).
   void tangent(const VectorXd& u, const VectorXd& r, double t) {
     const auto t0 = Clock::now();
     VectorXd up = u, rp;
-    for (const auto& group : st.colours) {
-      size_t most = 0;
-      for (int o : group) most = std::max(most, P.owner_dofs(o).size());
-      for (size_t q = 0; q < most; ++q) {
-        for (int o : group)
-          if (q < P.owner_dofs(o).size()) {
-            const int j = P.owner_dofs(o)[q];
-            up[j] = u[j] + h[j];
-          }
-        residual(up, t, rp);
-        for (int o : group)
-          if (q < P.owner_dofs(o).size()) {
-            const int j = P.owner_dofs(o)[q];
-            up[j] = u[j];
-            for (int k = st.col_ptr[j]; k < st.col_ptr[j + 1]; ++k) K[k] = (rp[st.row[k]] - r[st.row[k]]) / h[j];
-          }
+    auto passes = [&](const std::vector<std::vector<int>>& groups, bool body_rows) {
+      for (const auto& group : groups) {
+        size_t most = 0;
+        for (int o : group) most = std::max(most, P.owner_dofs(o).size());
+        for (size_t q = 0; q < most; ++q) {
+          for (int o : group)
+            if (q < P.owner_dofs(o).size()) {
+              const int j = P.owner_dofs(o)[q];
+              up[j] = u[j] + h[j];
+            }
+          residual(up, t, rp);
+          for (int o : group)
+            if (q < P.owner_dofs(o).size()) {
+              const int j = P.owner_dofs(o)[q];
+              up[j] = u[j];
+              for (int k = st.col_ptr[j]; k < st.col_ptr[j + 1]; ++k)
+                if (body_rows || !st.body_row[st.row[k]]) K[k] = (rp[st.row[k]] - r[st.row[k]]) / h[j];
+            }
+        }
       }
+    };
+    passes(st.colours, false);
+    passes(st.body_colours, true);
+    for (int j = 0; j < st.n; ++j) {
+      if (st.body_row[j]) continue;
+      for (int k = st.col_ptr[j]; k < st.col_ptr[j + 1]; ++k)
+        if (st.body_row[st.row[k]]) K[k] = K[st.find(j, st.row[k])];
     }
     ++res.tangents;
     res.tangent_wall += seconds_since(t0);
@@ -274,11 +301,19 @@ struct Solver {
       throw SolverError(fmt::format("implicit statics: the tangent is singular at {} (a zero pivot: a mechanism "
                                     "through this dof; constrain it or give it support)",
                                     P.dof_name(minor)));
+    const bool first = res.factor_nonzeros == 0.0;
     res.factor_nonzeros = chol.lnz();
     res.factor_flops = chol.flops();
     res.factor_memory = chol.peak_memory();
     VectorXd du = chol.solve(r);
     res.factor_wall += seconds_since(t0);
+    if (first && !opt.quiet)
+      std::fprintf(stderr,
+                   "preload: tangent %d x %d, %lld nonzeros (upper triangle); CHOLMOD %s: factor %.4g nonzeros (fill "
+                   "%.2f), %.3g flops, peak memory %.1f MiB; first tangent %.2f s, factor and solve %.2f s\n",
+                   st.n, st.n, static_cast<long long>(res.nonzeros), ldlt ? "simplicial LDL^T" : "supernodal LL^T",
+                   res.factor_nonzeros, res.factor_nonzeros / static_cast<double>(std::max<int64_t>(1, res.nonzeros)),
+                   res.factor_flops, res.factor_memory / 1048576.0, res.tangent_wall, res.factor_wall);
     return du;
   }
 

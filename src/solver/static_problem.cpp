@@ -179,6 +179,7 @@ int StaticProblem::size() const { return static_cast<int>(impl_->node_of.size())
 int StaticProblem::owner_count() const { return static_cast<int>(impl_->owner_dofs.size()); }
 const std::vector<int>& StaticProblem::owner_dofs(int o) const { return impl_->owner_dofs[o]; }
 const std::vector<int>& StaticProblem::owner_neighbours(int o) const { return impl_->neighbours[o]; }
+bool StaticProblem::owner_is_body(int o) const { return impl_->node_of[impl_->owner_dofs[o][0]] < 0; }
 bool StaticProblem::is_rotation(int j) const { return impl_->node_of[j] < 0 && impl_->comp[j] >= 3; }
 double StaticProblem::length_scale() const { return impl_->length; }
 

@@ -34,6 +34,7 @@ class StaticProblem {
   // The owners that owner o shares an element, a discrete element or a joint with (o itself
   // included, sorted): the structure of the tangent by owners.
   const std::vector<int>& owner_neighbours(int o) const;
+  bool owner_is_body(int o) const;  // a rigid body (else a node)
   bool is_rotation(int j) const;  // unknown j is a rigid-body rotation (else a length)
   std::string dof_name(int j) const;  // e.g. "node 1234 z", "rigid body 3 (C3) rotation y"
   double length_scale() const;        // the size of the model (bounding-box diagonal)
