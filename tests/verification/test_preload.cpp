@@ -396,7 +396,7 @@ struct OgdenBlock {
   double L = 0.01, lambda = 1.5;
   Mesh m = block(1, 1, 1, 0.01, 0.01, 0.01, [](int, int, int) { return std::make_pair(1, false); });
   double force() const { return nominal_compressible(mat, lambda) * L * L; }
-  std::string deck(const std::string& name, double dt0, int iauto, int ilimit, int maxref) const {
+  std::string deck(const std::string& name, double dt0, int iauto, int ilimit, int maxref, bool imflag = false) const {
     MatRef light = mat;
     light.rho = 1e-9 * mat.rho;
     light.G = {5.0e4};
@@ -407,11 +407,11 @@ struct OgdenBlock {
     d.part(1, 1, 1);
     d.section(1, 2);
     d.ogden(1, light);
-    d.termination(1.0e-3);
+    d.termination(imflag ? 1.0 : 1.0e-3);
     int64_t eid = 100;
     for (int64_t id : m.nodes_where([](int i, int, int) { return i == 1; }))
       d.line("*ELEMENT_MASS\n" + std::to_string(eid++) + ", " + std::to_string(id) + ", 1.0");
-    d.curve_sidr(1, 1, {0.0, 1.0}, {0.0, 1.0});
+    d.curve_sidr(1, imflag ? 0 : 1, {0.0, 1.0}, {0.0, 1.0});
     d.line("*LOAD_BODY_X\n1, " + num(-force() / 4.0));  // force -m a on each mass: +F/4 along x
     d.node_set(1, m.nodes_where([](int i, int, int) { return i == 0; }));
     d.spc_set(1, true, false, false);
@@ -419,8 +419,9 @@ struct OgdenBlock {
     d.spc_set(2, false, true, false);
     d.node_set(3, m.nodes_where([](int, int, int k) { return k == 0; }));
     d.spc_set(3, false, false, true);
-    d.relaxation(0, 0.0, 0.0, 0.0, 5);
+    if (!imflag) d.relaxation(0, 0.0, 0.0, 0.0, 5);
     d.implicit(dt0, iauto, ilimit, maxref, 1e-12, 1e-24, 1e-11);
+    if (imflag) d.line("*CONTROL_IMPLICIT_GENERAL\n1, " + num(dt0));  // replaces the card above
     return d.write(name);
   }
 };
@@ -438,6 +439,21 @@ TEST(Preload, OgdenBlockEndLoadClosedFormStretch) {
               res.iterations, lx, b.lambda, ly, q);
   EXPECT_NEAR(lx, b.lambda, 1e-8);
   EXPECT_NEAR(ly, q, 1e-8);
+}
+
+// IMFLAG = 1: the whole analysis is the static solve to ENDTIM (the load curve of the transient,
+// SIDR = 0, ramped over 0..ENDTIM = 1); the Simulation ends there, at ENDTIM, at rest.
+TEST(Preload, ImflagOneIsAStaticAnalysisToEndtim) {
+  const OgdenBlock b;
+  SimRun r(b.deck("preload_ogden_imflag", 0.25, 1, 11, 15, true));
+  ASSERT_EQ(r.model.implicit.imflag, 1);
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  const neckdyn::PreloadResult res = neckdyn::run_preload(*r.sim, po);
+  ASSERT_TRUE(res.converged);
+  EXPECT_EQ(r.sim->time(), 1.0);
+  EXPECT_TRUE(r.sim->finished());
+  EXPECT_NEAR(r.x(b.m.nid(1, 1, 1))(0) / b.L, b.lambda, 1e-8);
 }
 
 // Newton near the solution: one load step to the full load, the residual after each iteration.
