@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "neckdyn/deck/reader.hpp"
 #include "neckdyn/implicit/preload.hpp"
@@ -382,6 +383,39 @@ TEST(Preload, CantileverImplicitMatchesBeamTheoryAndDynamicRelaxation) {
   EXPECT_NEAR(d_im, d_ref, 0.02 * d_ref);
   EXPECT_LT(worst, 1e-5 * d_im);
   EXPECT_EQ(im.sim->time(), 0.0);
+}
+
+// The run folder of a preloaded run: the transient's first output (t = 0) is the equilibrium
+// (nodout.csv of the tip node against the in-process solve), preload.csv holds the iterations.
+TEST(Preload, RunFolderStartsFromTheEquilibrium) {
+  const CantileverSetup c;
+  const int64_t tip = c.m.nid(c.nx, 0, c.nz);
+  const std::string extra = "*DATABASE_NODOUT\n1.0e-4\n*DATABASE_HISTORY_NODE\n" + std::to_string(tip);
+  const std::string deck = c.deck("preload_run_folder", -1.0, 2.0e-4, true, extra);
+  SimRun im(deck);
+  neckdyn::PreloadOptions po;
+  po.quiet = true;
+  ASSERT_TRUE(neckdyn::run_preload(*im.sim, po).converged);
+  const double dz = im.x(tip)(2) - c.m.X[tip - 1][2];
+  const std::string dir = deck + ".out";
+  const std::string cmd = std::string(NECKDYN_CLI) + " run " + deck + " -o " + dir + " --quiet > " + deck + ".log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream nod(dir + "/nodout.csv");
+  std::string header, row;
+  ASSERT_TRUE(std::getline(nod, header) && std::getline(nod, row));
+  std::vector<double> v;
+  std::stringstream ss(row);
+  for (std::string f; std::getline(ss, f, ',');) v.push_back(std::stod(f));
+  ASSERT_GE(v.size(), 8u);
+  EXPECT_EQ(v[0], 0.0);  // time
+  EXPECT_EQ(static_cast<int64_t>(v[1]), tip);
+  std::printf("[preload run folder] nodout dz at t = 0: %.9e, in-process equilibrium %.9e\n", v[7], dz);
+  EXPECT_NEAR(v[7], dz, 1e-6 * std::fabs(dz));
+  std::ifstream csv(dir + "/preload.csv");
+  std::string line;
+  int rows = 0;
+  while (std::getline(csv, line)) rows += line.rfind("implicit,", 0) == 0;
+  EXPECT_GE(rows, 2);
 }
 
 // ---------------------------------------------------------------------------------------------
