@@ -461,4 +461,35 @@ StaticSolveResult solve_static(Simulation& sim, const ControlImplicit& controls,
   return S.res;
 }
 
+double tangent_check(Simulation& sim, const ControlImplicit& controls, double t) {
+  StaticProblem P(sim);
+  StaticSolveOptions opt;
+  opt.quiet = true;
+  Solver S(P, controls, opt);
+  const int n = S.st.n;
+  const VectorXd u = VectorXd::Zero(n);
+  VectorXd r, rp, rm;
+  S.residual(u, t, r);
+  S.tangent(u, r, t);
+  double worst = 0.0, scale = 0.0;
+  std::vector<VectorXd> columns(n);
+  for (int j = 0; j < n; ++j) {
+    VectorXd up = u, um = u;
+    up[j] += S.h[j];
+    um[j] -= S.h[j];
+    S.residual(up, t, rp);
+    S.residual(um, t, rm);
+    columns[j] = (rp - rm) / (2.0 * S.h[j]);
+    scale = std::max(scale, columns[j].cwiseAbs().maxCoeff());
+  }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int q = S.st.find(i, j);
+      const double k = q >= 0 ? S.K[q] : 0.0;
+      worst = std::max(worst, std::fabs(k - columns[j][i]));
+    }
+  P.commit(0.0);
+  return scale > 0.0 ? worst / scale : 0.0;
+}
+
 }  // namespace neckdyn

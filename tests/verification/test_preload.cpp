@@ -538,6 +538,36 @@ TEST(Preload, RigidBodyOnSpringsImplicit) {
   EXPECT_NEAR(theta, q[2], 1e-8 * std::fabs(q[2]));
 }
 
+// The coloured forward-difference tangent against plain central differences, every entry (also
+// outside the assumed structure), at the undeformed start: the Ogden block (nodes only) and the
+// rigid body on springs with a deformable node hung from it by two more springs (the body rows
+// of a node column are filled by symmetry). Both errors are of the order of the difference step
+// (1e-8): the colouring loses nothing.
+TEST(Preload, ColouredTangentMatchesCentralDifferences) {
+  {
+    const OgdenBlock b;
+    SimRun r(b.deck("preload_tangent_block", 1.0, 0, 11, 15));
+    const double worst = neckdyn::tangent_check(*r.sim, r.model.implicit, 0.0);
+    std::printf("[preload tangent] Ogden block: max |K - K_central| / max |K| = %.3e\n", worst);
+    EXPECT_LT(worst, 1e-6);
+  }
+  const RigidSprings rs;
+  std::string text = rs.deck("preload_tangent_body", -1.0, 100, 0.0, true);
+  {
+    std::ifstream in(text);
+    std::string deck((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string more =
+        "*NODE\n7, 0.0, 0.0, -0.3, 0, 0\n8, 0.1, 0.05, -0.6, 7, 7\n*ELEMENT_MASS\n70, 7, 0.5\n"
+        "*ELEMENT_DISCRETE\n4, 2, 6, 7\n5, 3, 7, 8\n*END\n";
+    deck.replace(deck.rfind("*END"), 5, more);
+    std::ofstream(text) << deck;
+  }
+  SimRun r(text);
+  const double worst = neckdyn::tangent_check(*r.sim, r.model.implicit, 1.0);
+  std::printf("[preload tangent] rigid body + node on springs: max |K - K_central| / max |K| = %.3e\n", worst);
+  EXPECT_LT(worst, 1e-6);
+}
+
 // g. A singular tangent names what nothing holds: a rigid body without its springs, a node with
 // mass and no element.
 TEST(Preload, SingularTangentNamesTheDof) {

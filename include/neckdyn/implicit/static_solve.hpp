@@ -49,4 +49,10 @@ struct StaticSolveResult {
 // went.
 StaticSolveResult solve_static(Simulation& sim, const ControlImplicit& controls, const StaticSolveOptions& options);
 
+// The check of the coloured tangent (tests): at the Simulation's state and pseudo-time t, the
+// largest |K_coloured - K_central| over all entries, relative to the largest |K_central|, where
+// K_central is formed column by column by central differences with no colouring (every row
+// read, the rigid-body rows of node columns included).
+double tangent_check(Simulation& sim, const ControlImplicit& controls, double t);
+
 }  // namespace neckdyn
