@@ -47,5 +47,7 @@ void add_joint_keywords(Registry& reg);
 // *SECTION_SHELL, *ELEMENT_SHELL, *MAT_NULL, *SET_SEGMENT, the *CONTACT_ keywords,
 // *DATABASE_RCFORC and *DATABASE_SLEOUT (keywords_contact.cpp).
 void add_contact_keywords(Registry& reg);
+// *CONTROL_DYNAMIC_RELAXATION: the preload phase (keywords_implicit.cpp).
+void add_implicit_keywords(Registry& reg);
 
 }  // namespace neckdyn::deck

@@ -23,6 +23,7 @@
 #include "neckdyn/analysis/score.hpp"
 
 #include "neckdyn/deck/reader.hpp"
+#include "neckdyn/implicit/preload.hpp"
 #include "neckdyn/output/file.hpp"
 #include "neckdyn/output/writers.hpp"
 #include "neckdyn/solver/simulation.hpp"
@@ -278,15 +279,45 @@ class RunDriver {
     return -1;
   }
 
-  // The run folder and its writers; -1 when open, else exit 2 (nothing was run).
+  // The run folder, the preload phase and the writers; -1 when open, else the exit code: 2 when
+  // the folder or a writer cannot be made (nothing was run), 3 when the preload fails (its
+  // history is in preload.csv, the record in run.json).
   int open_outputs() {
     try {
       open_folder();
       rec_.write(dir_);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
+      return 2;
+    }
+    if (const int code = preload(); code >= 0) return code;
+    try {
       out_ = std::make_unique<RunOutputs>(dir_, *sim_, cfg_.d3plot);
     } catch (const OutputError& e) {
       std::fprintf(stderr, "error: %s\n%s\n", e.what(), kError);
       return 2;
+    }
+    return -1;
+  }
+
+  // The preload phase (*CONTROL_DYNAMIC_RELAXATION): the transient starts from its state.
+  int preload() {
+    try {
+      PreloadOptions po;
+      po.quiet = cfg_.quiet;
+      po.csv = dir_ + "/preload.csv";
+      run_preload(*sim_, po);
+    } catch (const SolverError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      rec_.status = "error";
+      rec_.message = e.what();
+      try {
+        rec_.write(dir_);
+      } catch (const OutputError& oe) {
+        std::fprintf(stderr, "error: %s\n", oe.what());
+      }
+      std::fprintf(stderr, "%s\n", kError);
+      return 3;
     }
     return -1;
   }
