@@ -161,7 +161,8 @@ class Resolver {
     if (part.section >= 0 && discrete)
       error(p.material,
             fmt::format("part {}: material {} ({}) is a discrete-element material and cannot be used with the solid "
-                        "section {} (*SECTION_SOLID); expected *MAT_ELASTIC, *MAT_OGDEN_RUBBER or *MAT_RIGID",
+                        "section {} (*SECTION_SOLID); expected *MAT_ELASTIC, *MAT_OGDEN_RUBBER, "
+                        "*MAT_QUASILINEAR_VISCOELASTIC or *MAT_RIGID",
                         part.id, mat.id, mat.keyword, p.section.id));
     const bool joint = std::holds_alternative<Mat119>(mat.data);
     if (part.section_beam >= 0 && !joint)

@@ -176,6 +176,7 @@ void RigidSet::collect_shell_points(Build& b) {
       b.pms[body].push_back(rho * area * t / npe);
     }
   }
+}
 
 // *CONSTRAINED_EXTRA_NODES and the nodal rigid bodies' nodes join their bodies; the nodal masses
 // of each body's nodes (deformable elements attached there and *ELEMENT_MASS) are mass points,
