@@ -86,7 +86,8 @@ class Resolver {
 
  private:
   void missing(const Ref& r, const std::string& what, const std::string& defined = "") {
-    const std::string tail = defined.empty() ? "" : fmt::format(" (defined {}s: {})", what, defined);
+    const std::string plural = what.ends_with("s") ? what + "es" : what + "s";
+    const std::string tail = defined.empty() ? "" : fmt::format(" (defined {}: {})", plural, defined);
     s_.diags.error(r.where, r.keyword, r.field, fmt::format("{} {} is not defined{}", what, r.id, tail),
                    "undefined " + what);
   }

@@ -1,4 +1,4 @@
-$ expect: missing_hourglass.k:20:41: error: *PART field HGID: hourglass 4 is not defined (defined hourglasss: none)
+$ expect: missing_hourglass.k:20:41: error: *PART field HGID: hourglass 4 is not defined (defined hourglasses: none)
 *KEYWORD
 *CONTROL_TERMINATION
        1.0

@@ -46,7 +46,7 @@ deck("missing_material", ["missing_material.k:{L1}:21: error: *PART field MID: m
      base(part=["*PART", "p", f(T, [1, 1, 7]) + "#<1"]))
 deck("missing_section", ["missing_section.k:{L1}:11: error: *PART field SECID: section 2 is not defined (defined sections: 1)"],
      base(part=["*PART", "p", f(T, [1, 2, 1]) + "#<1"]))
-deck("missing_hourglass", ["missing_hourglass.k:{L1}:41: error: *PART field HGID: hourglass 4 is not defined (defined hourglasss: none)"],
+deck("missing_hourglass", ["missing_hourglass.k:{L1}:41: error: *PART field HGID: hourglass 4 is not defined (defined hourglasses: none)"],
      base(part=["*PART", "p", f(T, [1, 1, 1, 0, 4]) + "#<1"]))
 deck("missing_part", ["missing_part.k:{L1}:9: error: *ELEMENT_SOLID field PID: part 9 is not defined (defined parts: 1)"],
      base(elem=["*ELEMENT_SOLID", f([8,8], [1, 9]) + "#<1", f([8]*8, [1,2,3,4,5,6,7,8])]))
