@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "handlers.hpp"
+#include "ids.hpp"
 
 namespace neckdyn::deck {
 
@@ -298,26 +299,6 @@ void add_contact(Registry& reg, const std::string& base, ContactInterface::Type 
 
 // ---------------------------------------------------------------------------------------------
 // References
-using IdMap = std::unordered_map<int64_t, int32_t>;
-
-template <typename T>
-IdMap index_by_id(const std::vector<T>& items) {
-  IdMap m;
-  for (size_t i = 0; i < items.size(); ++i) m.emplace(items[i].id, static_cast<int32_t>(i));
-  return m;
-}
-
-template <typename T>
-std::string id_list(const std::vector<T>& items) {
-  std::vector<int64_t> ids;
-  for (const T& t : items) ids.push_back(t.id);
-  std::sort(ids.begin(), ids.end());
-  if (ids.empty()) return "none";
-  std::string out;
-  for (size_t i = 0; i < std::min<size_t>(ids.size(), 10); ++i) out += (i ? ", " : "") + std::to_string(ids[i]);
-  if (ids.size() > 10) out += fmt::format(", ... ({} in all)", ids.size());
-  return out;
-}
 
 using Vec3 = std::array<double, 3>;
 
@@ -372,7 +353,7 @@ class ContactResolver {
   int32_t find(const Ref& r, const IdMap& map, const std::vector<T>& items, const std::string& what) {
     const auto it = map.find(r.id);
     if (it != map.end()) return it->second;
-    error(r, fmt::format("{} {} is not defined (defined {}s: {})", what, r.id, what, id_list(items)),
+    error(r, fmt::format("{} {} is not defined (defined {}s: {})", what, r.id, what, id_list(ids_of(items))),
           "undefined " + what);
     return -1;
   }

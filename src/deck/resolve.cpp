@@ -7,38 +7,13 @@
 
 #include <fmt/format.h>
 
+#include "ids.hpp"
 #include "state.hpp"
 
 namespace neckdyn::deck {
 
 namespace {
 
-constexpr size_t kListedIds = 10;
-
-using IdMap = std::unordered_map<int64_t, int32_t>;
-
-template <typename T>
-IdMap index_by_id(const std::vector<T>& items) {
-  IdMap m;
-  for (size_t i = 0; i < items.size(); ++i) m.emplace(items[i].id, static_cast<int32_t>(i));
-  return m;
-}
-
-std::string id_list(std::vector<int64_t> ids) {
-  if (ids.empty()) return "none";
-  std::sort(ids.begin(), ids.end());
-  std::string s;
-  for (size_t i = 0; i < std::min(ids.size(), kListedIds); ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
-  if (ids.size() > kListedIds) s += fmt::format(", ... ({} in all)", ids.size());
-  return s;
-}
-
-template <typename T>
-std::vector<int64_t> ids_of(const std::vector<T>& items) {
-  std::vector<int64_t> ids;
-  for (const T& t : items) ids.push_back(t.id);
-  return ids;
-}
 
 template <typename T>
 std::string defined_list(const std::vector<T>& items) {
