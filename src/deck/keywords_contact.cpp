@@ -324,10 +324,10 @@ double diagonal_scale(const Model& m, const std::array<int32_t, 4>& n) {
   return d;
 }
 
-class ContactResolver {
+class ContactResolver : Lookups {
  public:
   explicit ContactResolver(DeckState& s)
-      : s_(s), m_(s.model), parts_(index_by_id(m_.parts)), part_sets_(index_by_id(m_.part_sets)),
+      : Lookups(s), parts_(index_by_id(m_.parts)), part_sets_(index_by_id(m_.part_sets)),
         node_sets_(index_by_id(m_.node_sets)), segment_sets_(index_by_id(m_.segment_sets)) {}
 
   void run() {
@@ -338,26 +338,6 @@ class ContactResolver {
   }
 
  private:
-  void error(const Ref& r, const std::string& message, const std::string& kind = "") {
-    s_.diags.error(r.where, r.keyword, r.field, message, kind);
-  }
-
-  int32_t node(const Ref& r) {
-    const auto it = m_.node_index.find(r.id);
-    if (it != m_.node_index.end()) return it->second;
-    error(r, fmt::format("node {} is not defined", r.id), "undefined node");
-    return -1;
-  }
-
-  template <typename T>
-  int32_t find(const Ref& r, const IdMap& map, const std::vector<T>& items, const std::string& what) {
-    const auto it = map.find(r.id);
-    if (it != map.end()) return it->second;
-    error(r, fmt::format("{} {} is not defined (defined {}s: {})", what, r.id, what, id_list(ids_of(items))),
-          "undefined " + what);
-    return -1;
-  }
-
   // A degenerate segment is one whose area is below 1e-12 of its squared size.
   bool zero_area(const std::array<int32_t, 4>& n) const {
     const double d = diagonal_scale(m_, n);
@@ -484,8 +464,6 @@ class ContactResolver {
     }
   }
 
-  DeckState& s_;
-  Model& m_;
   IdMap parts_, part_sets_, node_sets_, segment_sets_;
 };
 

@@ -14,12 +14,6 @@ namespace neckdyn::deck {
 
 namespace {
 
-
-template <typename T>
-std::string defined_list(const std::vector<T>& items) {
-  return id_list(ids_of(items));
-}
-
 bool is_discrete_material(const MaterialData& d) {
   return std::holds_alternative<MatSpringElastic>(d) || std::holds_alternative<MatDamperViscous>(d) ||
          std::holds_alternative<MatSpringElastoplastic>(d) || std::holds_alternative<MatSpringNonlinearElastic>(d) ||
@@ -28,10 +22,10 @@ bool is_discrete_material(const MaterialData& d) {
 
 std::string at_text(const SourceLoc& l) { return fmt::format("{}:{}", l.file, l.line); }
 
-class Resolver {
+class Resolver : Lookups {
  public:
   explicit Resolver(DeckState& s)
-      : s_(s), m_(s.model), parts_(index_by_id(m_.parts)), sections_(index_by_id(m_.sections)),
+      : Lookups(s), parts_(index_by_id(m_.parts)), sections_(index_by_id(m_.sections)),
         materials_(index_by_id(m_.materials)), hourglasses_(index_by_id(m_.hourglasses)),
         curves_(index_by_id(m_.curves)), node_sets_(index_by_id(m_.node_sets)),
         part_sets_(index_by_id(m_.part_sets)), solids_(index_by_id(m_.solids)),
@@ -60,39 +54,9 @@ class Resolver {
   }
 
  private:
-  void missing(const Ref& r, const std::string& what, const std::string& defined = "") {
-    const std::string plural = what.ends_with("s") ? what + "es" : what + "s";
-    const std::string tail = defined.empty() ? "" : fmt::format(" (defined {}: {})", plural, defined);
-    s_.diags.error(r.where, r.keyword, r.field, fmt::format("{} {} is not defined{}", what, r.id, tail),
-                   "undefined " + what);
-  }
-
-  template <typename T>
-  int32_t find(const Ref& r, const IdMap& map, const std::vector<T>& items, const std::string& what) {
-    const auto it = map.find(r.id);
-    if (it != map.end()) return it->second;
-    // The list is made once per kind: a deck with many undefined references to many entities
-    // would otherwise sort every id list again for every reference.
-    auto [list, added] = defined_lists_.try_emplace(what);
-    if (added) list->second = defined_list(items);
-    missing(r, what, list->second);
-    return -1;
-  }
-
-  int32_t node(const Ref& r) {
-    const auto it = m_.node_index.find(r.id);
-    if (it != m_.node_index.end()) return it->second;
-    missing(r, "node");
-    return -1;
-  }
-
   const std::vector<int32_t>* node_set(const Ref& r) {
     const int32_t i = find(r, node_sets_, m_.node_sets, "node set");
     return i < 0 ? nullptr : &m_.node_sets[i].nodes;
-  }
-
-  void error(const Ref& r, const std::string& message, const std::string& kind = "") {
-    s_.diags.error(r.where, r.keyword, r.field, message, kind);
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -588,9 +552,6 @@ class Resolver {
         m_.outputs.history_discretes.push_back(e);
   }
 
-  DeckState& s_;
-  Model& m_;
-  std::unordered_map<std::string, std::string> defined_lists_;  // "(defined parts: ...)" per kind
   IdMap parts_, sections_, materials_, hourglasses_, curves_, node_sets_, part_sets_, solids_,
       discrete_sections_, discretes_, nodal_rigids_, beam_sections_, coordinate_systems_, shell_sections_;
   std::unordered_map<int32_t, size_t> spc_of_node_, velocity_of_node_;
