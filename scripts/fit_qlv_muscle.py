@@ -80,12 +80,8 @@ def p_fit(c, e):
     return sum(ci * e ** (i + 1) for i, ci in enumerate(c))
 
 
-def uniaxial(fn, lam):
-    """Cauchy stress of incompressible uniaxial stretch lam: tau_1 - tau_2."""
-    return fn(lam)[0] - fn(lam)[1]
-
-
 def report(c):
+    """Largest error of the uniaxial stress difference tau_1 - tau_2 against Ogden's."""
     worst = 0.0
     for i in range(0, 101):
         lam = 0.75 + 0.85 * i / 100  # 0.75 .. 1.6
